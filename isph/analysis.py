@@ -1,0 +1,95 @@
+"""Analysis of the NetCDF results: free-surface profiles, crest history, errors against theory.
+
+Reads only the files (through xarray); never the solver's state.
+"""
+
+import json
+
+import numpy as np
+import xarray as xr
+
+from isph.kernels import KERNELS
+from isph.surface import surface_height
+from isph.theory import mean_relative_error, solitary_celerity, solitary_elevation
+
+VALIDATION_WINDOW = (0.1, 1.2)  # s: the paper's Figs 4-6 span
+PROFILE_EXTENT = 0.05  # profiles are compared where (25) exceeds this fraction of a
+
+
+def open_result(path):
+    """The dataset, with the resolved scene as ``ds.attrs['scene']`` parsed into a dict."""
+    ds = xr.open_dataset(path)
+    ds.attrs["scene"] = json.loads(ds.attrs["scene"])
+    return ds
+
+
+def _wave(scene):
+    i, w = scene["initial"], scene["water"]
+    depth = i["depth"] or w["level"]
+    return i["amplitude"], depth, i["crest_x"], w["gravity"]
+
+
+def profile(ds, t, spacing=None):
+    """Free-surface elevation η(x) above the still-water level at the output time nearest t."""
+    sc = ds.attrs["scene"]
+    n = sc["numerics"]
+    dr, h = n["dr"], n["h_over_dr"] * n["dr"]
+    snap = ds.sel(time=t, method="nearest")
+    fluid = (ds["kind"] == 0).values
+    x, y = snap["x"].values[fluid], snap["y"].values[fluid]
+    stations = np.arange(dr, sc["tank"]["length"] - dr / 2, spacing or dr)
+    eta = surface_height(x, y, stations, dr, h, KERNELS[n["kernel"]]) - sc["water"]["level"]
+    return stations, eta, float(snap["time"])
+
+
+def profile_rms(ds, t):
+    """RMS of η − (25) over the wave's extent (where (25) > 5 % of a), divided by a."""
+    a, d, x0, g = _wave(ds.attrs["scene"])
+    x, eta, t_out = profile(ds, t)
+    ref = solitary_elevation(x, t_out, a, d, x0, g)
+    inside = (ref > PROFILE_EXTENT * a) & np.isfinite(eta)
+    return float(np.sqrt(np.mean((eta[inside] - ref[inside]) ** 2)) / a)
+
+
+def crest_history(ds, window=VALIDATION_WINDOW):
+    """Sample times, crest heights and positions inside ``window``."""
+    t = ds["sample_time"].values
+    inside = (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9)
+    return t[inside], ds["crest_height"].values[inside], ds["crest_x"].values[inside]
+
+
+def rigid_validation(ds):
+    """The paper's rigid-bed checks: crest celerity, crest-height error (%), profile RMS / a."""
+    a, d, _, g = _wave(ds.attrs["scene"])
+    t, height, position = crest_history(ds)
+    celerity = float(np.polyfit(t, position, 1)[0])
+    theory = float(solitary_celerity(a, d, g))
+    times = [float(tt) for tt in ds["time"].values if tt >= VALIDATION_WINDOW[0] - 1e-9]
+    return {
+        "celerity": celerity, "celerity_theory": theory,
+        "celerity_error_percent": 100.0 * (celerity - theory) / theory,
+        "crest_height_mre_percent": mean_relative_error(height, np.full_like(height, a)),
+        "profile_rms_over_a": {f"{tt:g}": profile_rms(ds, tt) for tt in times},
+    }
+
+
+def describe(path):
+    """A few lines on one result file: scene, particles, steps, wall time, status, errors."""
+    ds = open_result(path)
+    at = ds.attrs
+    lines = [f"{path}: scene {at['scene'].get('name')}, status {at['status']}",
+             f"  particles {at['n_particles']} ({at['n_fluid']} fluid), steps {at.get('steps', '?')}, "
+             f"wall time {float(at.get('wall_seconds', np.nan)):.1f} s, "
+             f"{float(at.get('particle_steps_per_second', np.nan)):.3g} particle-steps/s",
+             f"  max Courant number {float(at.get('courant_max', np.nan)):.3f} "
+             f"({at.get('courant_violations', '?')} steps above (21))"]
+    if at["status"] == "failed":
+        lines.append(f"  failure: {at.get('failure')}")
+    if at["scene"]["initial"]["kind"] == "solitary" and ds["sample_time"].values.max() >= VALIDATION_WINDOW[1] - 1e-6:
+        v = rigid_validation(ds)
+        lines.append(f"  celerity {v['celerity']:.4f} m/s vs {v['celerity_theory']:.4f} "
+                     f"({v['celerity_error_percent']:+.2f} %), crest-height error "
+                     f"{v['crest_height_mre_percent']:.2f} %")
+        lines.append("  profile RMS / a: " + ", ".join(f"t={k}: {r:.3f}"
+                                                      for k, r in v["profile_rms_over_a"].items()))
+    return "\n".join(lines)

@@ -1,0 +1,95 @@
+"""Command line: ``isph run``, ``isph info``, ``isph bench``.
+
+Bad input ends with a one-line ``error: ...`` on stderr, exit status 2 and no output file; a run
+that goes unstable ends with exit status 3, its file kept and marked "failed".
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from isph.scene import SceneError, load_scene
+
+
+def _progress_bar(t_end):
+    """A tqdm bar over simulated time, silent when stderr is not a terminal."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=t_end, unit="s", disable=not sys.stderr.isatty(),
+               bar_format="{l_bar}{bar}| t={n:.3f}/{total:.3f} s [{elapsed}<{remaining}] {postfix}")
+
+    def update(t, dt, steps_per_second):
+        bar.n = t
+        bar.set_postfix_str(f"Δt={dt:.2e} s, {steps_per_second:.0f} steps/s", refresh=False)
+        bar.refresh()
+
+    return bar, update
+
+
+def cmd_run(args):
+    from isph.run import simulate
+    from isph.stepper import Unstable
+
+    scene = load_scene(args.scene, args.set)
+    out = Path(args.output)
+    if out.is_dir():
+        raise SceneError(f"-o {out}: is a directory; give a file name")
+    bar, update = _progress_bar(scene.numerics.t_end)
+    try:
+        summary = simulate(scene, out, progress=update)
+    except Unstable as err:
+        bar.close()
+        print(f"unstable: {err} (kept in {out}, marked failed)", file=sys.stderr)
+        return 3
+    bar.close()
+    print(f"{out}: {summary['steps']} steps in {summary['wall_seconds']:.1f} s "
+          f"({summary['particle_steps_per_second']:.3g} particle-steps/s)")
+    return 0
+
+
+def cmd_info(args):
+    from isph.analysis import describe
+
+    for path in args.files:
+        if not Path(path).is_file():
+            raise SceneError(f"{path}: no such file")
+        print(describe(path))
+    return 0
+
+
+def cmd_bench(args):
+    from isph.bench import main as bench
+
+    return bench(args)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="isph", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run a scene and write a NetCDF file")
+    run.add_argument("scene", help="scene file (TOML)")
+    run.add_argument("-o", "--output", required=True, help="NetCDF file to write")
+    run.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                     help="override a scene value (repeatable), e.g. numerics.dr=0.005")
+    run.set_defaults(func=cmd_run)
+    info = sub.add_parser("info", help="summarise NetCDF results")
+    info.add_argument("files", nargs="+")
+    info.set_defaults(func=cmd_info)
+    bench = sub.add_parser("bench", help="particle-steps per second and time per stage")
+    bench.add_argument("--scene", default=str(Path(__file__).parent.parent / "data/scenes/solitary_rigid.toml"))
+    bench.add_argument("--dr", type=float, nargs="+", default=[0.02, 0.01, 0.005])
+    bench.add_argument("--steps", type=int, default=100)
+    bench.add_argument("--solver", nargs="+", default=["cg"])
+    bench.add_argument("--json", help="also write the figures to this JSON file")
+    bench.set_defaults(func=cmd_bench)
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except SceneError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

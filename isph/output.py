@@ -1,0 +1,146 @@
+"""NetCDF output, written as the run goes (CF 1.8; particles in the trajectory layout of H.4).
+
+Dimensions: ``trajectory`` (one per particle) × ``time`` (the output times) for particle fields;
+``step`` for per-step diagnostics; ``sample`` (and ``gauge``) for the sampled time series. The
+file is synced after each write, so a run stopped half-way keeps everything up to its last
+output. The global attribute ``status`` is "running" until the run ends, then "complete" or
+"failed" (with ``failure``): a file that does not say "complete" is not a finished run.
+"""
+
+import datetime
+import json
+import platform
+import subprocess
+import sys
+from pathlib import Path
+
+import netCDF4
+import numpy as np
+
+import isph
+
+FIELDS = {  # name: (units, long_name, dtype)
+    "x": ("m", "horizontal position", "f8"),
+    "y": ("m", "vertical position", "f8"),
+    "u": ("m s-1", "horizontal velocity", "f4"),
+    "v": ("m s-1", "vertical velocity", "f4"),
+    "p": ("Pa", "pressure", "f4"),
+    "rho": ("kg m-3", "density", "f4"),
+    "free_surface": ("1", "free-surface flag (20)", "i1"),
+}
+STEP_SERIES = {
+    "step_time": ("s", "time at the end of the step"),
+    "dt": ("s", "time step"),
+    "courant": ("1", "C = Δt u_max / dr of the step, to compare with (21)"),
+    "ppe_iterations": ("1", "iterations of the pressure solve"),
+    "ppe_residual": ("1", "relative residual of the pressure solve"),
+    "wall_time": ("s", "wall-clock time since the first step began"),
+    "wall_contacts": ("1", "fluid particles held back at a tank wall in the step"),
+}
+SAMPLE_SERIES = {
+    "sample_time": ("s", "time of the sample"),
+    "crest_height": ("m", "crest elevation above the still-water level"),
+    "crest_x": ("m", "crest position"),
+    "fluid_volume": ("m2", "fluid volume Σ m/ρ (per metre of width)"),
+    "max_speed": ("m s-1", "largest fluid speed"),
+}
+
+
+def _git():
+    here = Path(__file__).resolve().parent
+    try:
+        rev = subprocess.run(["git", "-C", str(here), "rev-parse", "HEAD"], capture_output=True,
+                             text=True, check=True).stdout.strip()
+        dirty = bool(subprocess.run(["git", "-C", str(here), "status", "--porcelain"],
+                                    capture_output=True, text=True, check=True).stdout.strip())
+        return rev, dirty
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown", True
+
+
+def versions():
+    import numba
+    import scipy
+    import xarray
+
+    return {"isph": isph.__version__, "python": platform.python_version(), "numpy": np.__version__,
+            "numba": numba.__version__, "scipy": scipy.__version__, "netCDF4": netCDF4.__version__,
+            "xarray": xarray.__version__}
+
+
+class Writer:
+    """Creates the file at start, appends fields, steps and samples, and marks how the run ended."""
+
+    def __init__(self, path, scene, particles, gauges, extra_attrs=None):
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        ds = self.ds = netCDF4.Dataset(self.path, "w", format="NETCDF4")
+        rev, dirty = _git()
+        now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+        ds.setncatts({
+            "Conventions": "CF-1.8", "featureType": "trajectory", "title": f"isph run of {scene.name}",
+            "source": f"isph {isph.__version__} (incompressible SPH)", "date_created": now,
+            "history": f"{now} {' '.join(sys.argv)}", "git_commit": rev, "git_dirty": int(dirty),
+            "versions": json.dumps(versions()), "scene": scene.to_json(), "status": "running",
+            "n_particles": particles.n, "n_fluid": particles.n_fluid, **(extra_attrs or {})})
+        ds.createDimension("trajectory", particles.n)
+        ds.createDimension("time", None)
+        ds.createDimension("step", None)
+        ds.createDimension("sample", None)
+        ds.createDimension("gauge", len(gauges))
+        self._var("trajectory", "i4", ("trajectory",), "1", "particle index", cf_role="trajectory_id")
+        ds["trajectory"][:] = np.arange(particles.n)
+        self._var("kind", "i1", ("trajectory",), "1", "particle kind",
+                  flag_values=np.array([0, 1, 2], "i1"), flag_meanings="fluid wall dummy")
+        ds["kind"][:] = particles.kind
+        self._var("mass", "f8", ("trajectory",), "kg m-1", "particle mass (4), per metre of width")
+        ds["mass"][:] = particles.m
+        self._var("time", "f8", ("time",), "s", "time", standard_name="time")
+        for name, (units, long_name, dtype) in FIELDS.items():
+            self._var(name, dtype, ("trajectory", "time"), units, long_name, zlib=True,
+                      chunksizes=(particles.n, 1))
+        for name, (units, long_name) in STEP_SERIES.items():
+            self._var(name, "i4" if name in ("ppe_iterations", "wall_contacts") else "f8", ("step",), units, long_name)
+        for name, (units, long_name) in SAMPLE_SERIES.items():
+            self._var(name, "f8", ("sample",), units, long_name)
+        self._var("gauge_x", "f8", ("gauge",), "m", "position of the wave gauge")
+        ds["gauge_x"][:] = np.asarray(gauges, float)
+        self._var("gauge_elevation", "f8", ("sample", "gauge"), "m",
+                  "free-surface elevation above the still-water level at the gauge")
+        self._steps = []
+
+    def _var(self, name, dtype, dims, units, long_name, zlib=False, chunksizes=None, **attrs):
+        var = self.ds.createVariable(name, dtype, dims, zlib=zlib, chunksizes=chunksizes)
+        var.setncatts({"units": units, "long_name": long_name, **attrs})
+        return var
+
+    def fields(self, t, particles, surface):
+        k = self.ds.dimensions["time"].size
+        self.ds["time"][k] = t
+        for name in ("x", "y", "u", "v", "p", "rho"):
+            self.ds[name][:, k] = getattr(particles, name)
+        self.ds["free_surface"][:, k] = surface.astype("i1")
+        self.flush()
+
+    def step(self, **values):
+        self._steps.append(values)
+
+    def sample(self, gauge_elevation, **values):
+        k = self.ds.dimensions["sample"].size
+        for name, value in values.items():
+            self.ds[name][k] = value
+        self.ds["gauge_elevation"][k, :] = gauge_elevation
+        self.flush()
+
+    def flush(self):
+        if self._steps:
+            k = self.ds.dimensions["step"].size
+            for name in STEP_SERIES:
+                self.ds[name][k:k + len(self._steps)] = np.array([s[name] for s in self._steps])
+            self._steps = []
+        self.ds.sync()
+
+    def close(self, status, **attrs):
+        self.flush()
+        self.ds.setncatts({"status": status, **attrs})
+        self.ds.close()

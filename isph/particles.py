@@ -1,0 +1,128 @@
+"""Particles as a structure of flat arrays, and their construction from a scene.
+
+Particles sit on a square lattice of spacing dr, each at the centre of the dr × dr cell it
+stands for. Fluid particles fill the water; solid cells (outside the tank and inside solid
+blocks) within three cells of the water become boundary particles: the first layer are wall
+particles, the next two dummy particles (the paper's one row of walls and two of dummies).
+Particles are stored fluid first, then wall, then dummy, and none is created or destroyed.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+from scipy.spatial import cKDTree
+
+from isph.kernels import kernel_value
+from isph.theory import solitary_elevation
+
+FLUID, WALL, DUMMY = 0, 1, 2
+KIND_NAMES = {FLUID: "fluid", WALL: "wall", DUMMY: "dummy"}
+
+
+@dataclass
+class Particles:
+    """Flat arrays of length N, SI units; ``kind`` is FLUID, WALL or DUMMY."""
+
+    x: np.ndarray
+    y: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    p: np.ndarray
+    rho: np.ndarray
+    m: np.ndarray
+    kind: np.ndarray
+    parent: np.ndarray  # for a dummy, the wall particle whose pressure it mirrors; -1 otherwise
+
+    @property
+    def n(self):
+        return self.x.size
+
+    @property
+    def n_fluid(self):
+        return int(np.count_nonzero(self.kind == FLUID))
+
+    @property
+    def n_boundary_rows(self):
+        """Particles that carry an unknown pressure: fluid and wall (they come first)."""
+        return int(np.count_nonzero(self.kind != DUMMY))
+
+
+def _lattice(scene):
+    dr, L, H = scene.numerics.dr, scene.tank.length, scene.tank.height
+    nx, ny = int(round(L / dr)), int(round(H / dr))
+    ix = np.arange(-3, nx + 3)
+    iy = np.arange(-3, ny + 1)
+    X, Y = np.meshgrid((ix + 0.5) * dr, (iy + 0.5) * dr, indexing="ij")
+    return X, Y
+
+
+def _solid_layers(scene, X, Y):
+    """Chessboard distance of each solid cell to the nearest open cell (0 for open cells)."""
+    L, H = scene.tank.length, scene.tank.height
+    solid = ((X < 0) | (X > L) | (Y < 0)) & (Y < H)
+    for b in scene.solids:
+        solid |= (X > b.x0) & (X < b.x1) & (Y > b.y0) & (Y < b.y1)
+    return ndimage.distance_transform_cdt(solid, metric="chessboard")
+
+
+def _water(scene, X, Y, layers):
+    s = scene
+    eta = np.zeros_like(X)
+    if s.initial.kind == "solitary":
+        eta = solitary_elevation(X, 0.0, s.initial.amplitude, s.wave_depth, s.initial.crest_x,
+                                 s.water.gravity)
+    inside = (layers == 0) & (X > 0) & (X < s.tank.length) & (Y > 0) & (Y < s.tank.height)
+    under_wave = Y < s.water.level + eta
+    water = under_wave.copy()
+    for b in s.water_blocks:
+        water |= (X > b.x0) & (X < b.x1) & (Y > b.y0) & (Y < b.y1)
+    return water & inside, under_wave, eta
+
+
+def _initial_velocity(scene, eta):
+    """(26) u = η √(g/d), or the Boussinesq-consistent u = c η/(d + η)."""
+    g, d, a = scene.water.gravity, scene.wave_depth, scene.initial.amplitude
+    if scene.initial.kind != "solitary":
+        return np.zeros_like(eta)
+    if scene.initial.velocity == "paper":
+        return eta * np.sqrt(g / d)
+    return np.sqrt(g * (d + a)) * eta / (d + eta)
+
+
+def lattice_mass(rho0, dr, h, kernel):
+    """(4) m = ρ0 / Σ_j W_ij, the sum taken over the full initial lattice around a particle.
+
+    Every particle gets this mass: taking (4) over each particle's own neighbours would make the
+    free-surface particles (half their neighbours missing) heavier, and the rows under them denser
+    than ρ0 at rest, which the pressure solve would then push apart.
+    """
+    reach = int(np.ceil(2 * h / dr))
+    k = np.arange(-reach, reach + 1) * dr
+    r = np.hypot(*np.meshgrid(k, k))
+    return rho0 / sum(kernel_value(kernel, float(rij), h) for rij in r.ravel())
+
+
+def build_particles(scene, h, kernel):
+    """Lay out the particles of ``scene``, with the mass (4) and hydrostatic pressure."""
+    X, Y = _lattice(scene)
+    layers = _solid_layers(scene, X, Y)
+    water, under_wave, eta = _water(scene, X, Y, layers)
+    u0 = np.where(under_wave, _initial_velocity(scene, eta), 0.0)
+    groups = [(water, FLUID), ((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
+    x = np.concatenate([X[mask] for mask, _ in groups])
+    y = np.concatenate([Y[mask] for mask, _ in groups])
+    kind = np.concatenate([np.full(np.count_nonzero(mask), k, np.int8) for mask, k in groups])
+    u = np.concatenate([u0[water], np.zeros(np.count_nonzero(kind != FLUID))])
+    parent = np.full(x.size, -1, np.int64)
+    walls = np.flatnonzero(kind == WALL)
+    dummies = np.flatnonzero(kind == DUMMY)
+    if dummies.size:
+        _, nearest = cKDTree(np.column_stack([x[walls], y[walls]])).query(
+            np.column_stack([x[dummies], y[dummies]]))
+        parent[dummies] = walls[nearest]
+    rho0, g = scene.water.density, scene.water.gravity
+    m = np.full(x.size, lattice_mass(rho0, scene.numerics.dr, h, kernel))
+    p = np.where(kind == FLUID, rho0 * g * np.maximum(scene.water.level - y, 0.0), 0.0)
+    return Particles(x=x, y=y, u=u, v=np.zeros_like(x), p=p, rho=np.full_like(x, rho0), m=m,
+                     kind=kind, parent=parent)

@@ -1,0 +1,159 @@
+"""The pressure Poisson equation (11) and its solution.
+
+(11) ∇·(∇p/ρ*)_i = (ρ0 − ρ*_i)/(ρ*_i Δt²), with the Shao & Lo (2003) Laplacian
+∇·(∇p/ρ)_i = Σ_j 8 m_j/(ρ_i + ρ_j)² · r_ij·∇_i W_ij/(|r_ij|² + η²) · (p_i − p_j).
+Multiplying row i by −m_i makes the matrix symmetric positive definite:
+K_ij = −8 m_i m_j F_ij/(ρ_i + ρ_j)² ≥ 0, Σ_j K_ij (p_i − p_j) = m_i (ρ*_i − ρ0)/(ρ*_i Δt²).
+Unknowns are the fluid and wall particles (rows 0..n-1); free-surface particles (20) are
+identity rows with p = 0, and their columns drop out of the other rows.
+"""
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from isph.jit import jit, pjit, prange
+
+
+@pjit
+def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
+    """CSR arrays (indptr, indices, data) and right-hand side of the symmetric PPE.
+
+    Source: α (ρ0 − ρ*)/(ρ* Δt²) + (1 − α) ∇·u*/Δt; α = 1 is (11), α < 1 blends in the
+    velocity-divergence source of Cummins & Rudman (1999) (Asai et al. 2012 use α ≈ 0.01),
+    with ∇·u*_i = −(1/ρ_i) Σ_j m_j (u*_i − u*_j)·∇_i W_ij.
+    """
+    count = np.zeros(n + 1, np.int64)
+    for i in prange(n):
+        c = 1
+        if not surface[i]:
+            for k in range(ptr[i], ptr[i + 1]):
+                j = nbr[k]
+                if j < n and not surface[j]:
+                    c += 1
+        count[i + 1] = c
+    indptr = np.cumsum(count)
+    indices = np.empty(indptr[n], np.int64)
+    data = np.empty(indptr[n])
+    b = np.zeros(n)
+    for i in prange(n):
+        s = indptr[i]
+        indices[s] = i
+        if surface[i]:
+            data[s] = 1.0
+            continue
+        diag = 0.0
+        div = 0.0
+        q = s + 1
+        for k in range(ptr[i], ptr[i + 1]):
+            j = nbr[k]
+            div -= m[j] * ((us[i] - us[j]) * gx[k] + (vs[i] - vs[j]) * gy[k])
+            if j < n:
+                kij = -8.0 * m[i] * m[j] * f[k] / (rho[i] + rho[j]) ** 2
+                diag += kij
+                if not surface[j]:
+                    indices[q] = j
+                    data[q] = -kij
+                    q += 1
+        data[s] = diag
+        source = alpha * (rho0 - rho[i]) / (rho[i] * dt * dt) + (1.0 - alpha) * div / (rho[i] * dt)
+        b[i] = -m[i] * source
+    return indptr, indices, data, b
+
+
+@pjit
+def _matvec(indptr, indices, data, x, out):
+    for i in prange(indptr.size - 1):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * x[indices[k]]
+        out[i] = s
+
+
+@jit
+def _dot(a, b):
+    s = 0.0
+    for i in range(a.size):
+        s += a[i] * b[i]
+    return s
+
+
+@jit
+def pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations):
+    """Conjugate gradients with a Jacobi preconditioner, warm-started from x (updated in place).
+
+    Returns (iterations, relative residual ‖b − Ax‖/‖b‖).
+    """
+    n = b.size
+    inv_diag = np.empty(n)
+    for i in range(n):
+        inv_diag[i] = 1.0 / data[indptr[i]]  # the diagonal is stored first in each row
+    r = np.empty(n)
+    _matvec(indptr, indices, data, x, r)
+    r = b - r
+    bnorm = np.sqrt(_dot(b, b))
+    if bnorm == 0.0:
+        x[:] = 0.0
+        return 0, 0.0
+    z = r * inv_diag
+    d = z.copy()
+    rz = _dot(r, z)
+    q = np.empty(n)
+    it = 0
+    rnorm = np.sqrt(_dot(r, r))
+    while rnorm > rtol * bnorm and it < max_iterations:
+        _matvec(indptr, indices, data, d, q)
+        alpha = rz / _dot(d, q)
+        x += alpha * d
+        r -= alpha * q
+        z = r * inv_diag
+        rz_new = _dot(r, z)
+        d = z + (rz_new / rz) * d
+        rz = rz_new
+        it += 1
+        rnorm = np.sqrt(_dot(r, r))
+    return it, rnorm / bnorm
+
+
+@dataclass
+class SolveReport:
+    iterations: int
+    residual: float
+    assemble_seconds: float
+    solve_seconds: float
+
+
+def _solve_amg(A, b, x, rtol, max_iterations):
+    import pyamg
+
+    residuals = []
+    ml = pyamg.smoothed_aggregation_solver(A, symmetry="hermitian")
+    x[:] = ml.solve(b, x0=x, tol=rtol, maxiter=max_iterations, accel="cg", residuals=residuals)
+    return len(residuals) - 1
+
+
+def _solve_direct(A, b, x):
+    x[:] = spla.spsolve(A.tocsc(), b)
+    return 1
+
+
+def solve_pressure(method, n, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p, rtol, max_iterations):
+    """Assemble and solve the PPE for rows 0..n-1, warm-started from p[:n] (updated in place)."""
+    t0 = time.perf_counter()
+    indptr, indices, data, b = assemble(n, m, rho, rho0, dt, surface, pairs.ptr, pairs.nbr, pairs.f,
+                                        pairs.gx, pairs.gy, us, vs, alpha)
+    t1 = time.perf_counter()
+    x = p[:n]  # a view: the solvers update p in place
+    x[surface[:n]] = 0.0
+    if method == "cg":
+        iterations, residual = pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations)
+    else:
+        A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
+        iterations = (_solve_amg(A, b, x, rtol, max_iterations) if method == "amg"
+                      else _solve_direct(A, b, x))
+        bnorm = np.linalg.norm(b)
+        residual = float(np.linalg.norm(b - A @ x) / bnorm) if bnorm else 0.0
+    return SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)

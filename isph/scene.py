@@ -1,0 +1,255 @@
+"""Scene files: everything about one run, read from TOML, checked, resolved to SI dataclasses.
+
+Each section is a frozen dataclass; a field's metadata gives its allowed range, which is what the
+checks and the error messages use. Unknown keys, wrong types and values out of range raise
+`SceneError` with a one-line message naming the key and the allowed range.
+"""
+
+import dataclasses
+import json
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+SOLITARY_LIMIT = 0.78  # highest a/d of a solitary wave (Longuet-Higgins & Fenton 1974: 0.83; 0.78 breaking)
+
+
+class SceneError(ValueError):
+    """A scene that cannot run; the message is one line naming the key and the allowed values."""
+
+
+def _spec(doc, default=dataclasses.MISSING, **bounds):
+    """A field with its documentation and bounds: gt, ge, lt, le, choices, each optional."""
+    kwargs = {} if default is dataclasses.MISSING else (
+        {"default_factory": lambda: list(default)} if isinstance(default, list) else {"default": default})
+    return field(metadata={"doc": doc, **bounds}, **kwargs)
+
+
+@dataclass(frozen=True)
+class Tank:
+    length: float = _spec("inside length of the tank (m)", gt=0.0, le=100.0)
+    height: float = _spec("height of the side walls (m)", gt=0.0, le=100.0)
+
+
+@dataclass(frozen=True)
+class Water:
+    level: float = _spec("still-water level above the tank bottom (m)", gt=0.0)
+    density: float = _spec("reference density ρ0 (kg/m³)", 1000.0, gt=0.0)
+    viscosity: float = _spec("dynamic viscosity μ (Pa·s)", 0.001, ge=0.0, le=10.0)
+    gravity: float = _spec("gravitational acceleration g (m/s²)", 9.8, gt=0.0, le=100.0)
+
+
+@dataclass(frozen=True)
+class Initial:
+    kind: str = _spec("initial condition", "still", choices=("still", "solitary"))
+    amplitude: float = _spec("solitary-wave amplitude a (m)", 0.0, ge=0.0)
+    depth: float = _spec("depth d in (25)-(26) (m); 0 means the still-water level", 0.0, ge=0.0)
+    crest_x: float = _spec("initial crest position (m)", 0.0, ge=0.0)
+    velocity: str = _spec("initial velocity: (26) u = η√(g/d), or the Boussinesq u = cη/(d+η)",
+                          "paper", choices=("paper", "boussinesq"))
+
+
+@dataclass(frozen=True)
+class Block:
+    x0: float = _spec("left edge (m)")
+    x1: float = _spec("right edge (m)")
+    y0: float = _spec("bottom edge (m)")
+    y1: float = _spec("top edge (m)")
+
+
+@dataclass(frozen=True)
+class Numerics:
+    dr: float = _spec("initial particle spacing (m)", gt=0.0, le=1.0)
+    t_end: float = _spec("simulated time (s)", gt=0.0, le=1000.0)
+    h_over_dr: float = _spec("smoothing length h / dr", 1.3, ge=1.0, le=2.0)
+    kernel: str = _spec("smoothing kernel", "cubic", choices=("cubic", "wendland"))
+    dt: float = _spec("fixed time step (s); 0 selects the adaptive step (21)", 0.0, ge=0.0, le=1.0)
+    courant: float = _spec("C in Δt = C dr/u_max (21)", 0.1, gt=0.0, le=1.0)
+    dt_max: float = _spec("largest adaptive time step (s)", 0.001, gt=0.0, le=1.0)
+    beta: float = _spec("free-surface threshold β in (20)", 0.98, gt=0.0, lt=1.0)
+    density_weight: float = _spec("α: PPE source α(ρ0 − ρ*)/(ρ*Δt²) + (1 − α)∇·u*/Δt; 1 is (11)", 0.1,
+                                  ge=0.0, le=1.0)
+    solver: str = _spec("pressure solver", "cg", choices=("cg", "amg", "direct"))
+    tolerance: float = _spec("relative residual of the pressure solve", 1e-6, gt=0.0, le=0.01)
+    max_iterations: int = _spec("iterations allowed to the pressure solve", 2000, ge=1)
+    max_speed: float = _spec("speed that stops the run as unstable (m/s); 0: 10√(g·level)", 0.0, ge=0.0)
+
+
+@dataclass(frozen=True)
+class Output:
+    times: list = _spec("times at which particle fields are written (s)", [])
+    gauges: list = _spec("x of the wave gauges (m)", [])
+    crest: bool = _spec("track the crest height and position", True)
+    interval: float = _spec("time between samples of the crest, gauges and volume (s)", 0.01,
+                            gt=0.0, le=10.0)
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str = _spec("scene name")
+    tank: Tank = _spec("the tank")
+    water: Water = _spec("water properties and level")
+    numerics: Numerics = _spec("numerical parameters")
+    initial: Initial = _spec("initial condition", Initial())
+    output: Output = _spec("what is written", Output())
+    solids: list = _spec("solid blocks inside the tank", [])
+    water_blocks: list = _spec("extra rectangles of water (e.g. a dam-break column)", [])
+
+    @property
+    def wave_depth(self):
+        """d of (25)-(26): the scene's value, or the still-water level."""
+        return self.initial.depth or self.water.level
+
+    def to_dict(self):
+        return dataclasses.asdict(self)
+
+    def to_json(self):
+        return json.dumps(self.to_dict(), sort_keys=True)
+
+
+SECTIONS = {"tank": Tank, "water": Water, "numerics": Numerics, "initial": Initial, "output": Output}
+BLOCK_LISTS = {"solids": Block, "water_blocks": Block}
+
+
+def _bounds_text(meta):
+    if "choices" in meta:
+        return "one of " + ", ".join(repr(c) for c in meta["choices"])
+    lo = (f"> {meta['gt']}" if "gt" in meta else f">= {meta['ge']}" if "ge" in meta else "")
+    hi = (f"< {meta['lt']}" if "lt" in meta else f"<= {meta['le']}" if "le" in meta else "")
+    return " and ".join(b for b in (lo, hi) if b) or "any value"
+
+
+def _check_value(key, value, f):
+    meta, kind = f.metadata, f.type
+    if kind is float and isinstance(value, int) and not isinstance(value, bool):
+        value = float(value)
+    if kind is list:
+        if not isinstance(value, list) or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                                                  for v in value):
+            raise SceneError(f"{key}: expected a list of numbers, got {value!r}")
+        return [float(v) for v in value]
+    if not isinstance(value, kind) or (kind is not bool and isinstance(value, bool)):
+        raise SceneError(f"{key}: expected {kind.__name__}, got {type(value).__name__} {value!r}")
+    if isinstance(value, float) and not math.isfinite(value):
+        raise SceneError(f"{key}: must be finite, got {value!r}")
+    ok = ((meta.get("gt") is None or value > meta["gt"]) and (meta.get("ge") is None or value >= meta["ge"])
+          and (meta.get("lt") is None or value < meta["lt"]) and (meta.get("le") is None or value <= meta["le"])
+          and (meta.get("choices") is None or value in meta["choices"]))
+    if not ok:
+        raise SceneError(f"{key} = {value!r} is out of range: allowed {_bounds_text(meta)}")
+    return value
+
+
+def _build(cls, table, prefix):
+    if not isinstance(table, dict):
+        raise SceneError(f"{prefix}: expected a table, got {type(table).__name__}")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = sorted(set(table) - set(fields))
+    if unknown:
+        raise SceneError(f"{prefix}.{unknown[0]}: unknown key; allowed keys: {', '.join(fields)}")
+    values = {}
+    for name, f in fields.items():
+        if name in table:
+            values[name] = _check_value(f"{prefix}.{name}", table[name], f)
+        elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+            raise SceneError(f"{prefix}.{name}: missing ({f.metadata['doc']})")
+    return cls(**values)
+
+
+def _apply_override(raw, assignment):
+    """Apply one ``section.key=value`` (value in TOML syntax; bare words are strings)."""
+    path, sep, text = assignment.partition("=")
+    keys = path.strip().split(".")
+    if not sep or len(keys) != 2 or keys[0] not in SECTIONS:
+        raise SceneError(f"--set {assignment!r}: expected section.key=value with section one of "
+                         + ", ".join(SECTIONS))
+    try:
+        value = tomllib.loads(f"v = {text.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = text.strip()
+    raw.setdefault(keys[0], {})[keys[1]] = value
+
+
+def parse_scene(raw, name="scene"):
+    """Check a scene given as nested dicts (the TOML content) and resolve it."""
+    fields = {f.name for f in dataclasses.fields(Scene)} - {"name"}
+    unknown = sorted(set(raw) - fields)
+    if unknown:
+        raise SceneError(f"{unknown[0]}: unknown section; allowed sections: {', '.join(sorted(fields))}")
+    for section in ("tank", "water", "numerics"):
+        if section not in raw:
+            raise SceneError(f"[{section}]: missing section")
+    parts = {key: _build(cls, raw[key], key) for key, cls in SECTIONS.items() if key in raw}
+    for key, cls in BLOCK_LISTS.items():
+        blocks = raw.get(key, [])
+        if not isinstance(blocks, list):
+            raise SceneError(f"{key}: expected an array of tables [[{key}]]")
+        parts[key] = [_build(cls, b, f"{key}[{k}]") for k, b in enumerate(blocks)]
+    scene = Scene(name=name, **parts)
+    check_scene(scene)
+    return scene
+
+
+def check_scene(s):
+    """Checks that tie several keys together."""
+    L, H, dr = s.tank.length, s.tank.height, s.numerics.dr
+    if s.water.level > H:
+        raise SceneError(f"water.level = {s.water.level} is out of range: allowed <= tank.height = {H}")
+    if dr > min(L, s.water.level) / 4:
+        raise SceneError(f"numerics.dr = {dr} is out of range: allowed <= {min(L, s.water.level) / 4} "
+                         "(four particles across the water depth and the tank)")
+    for key in ("solids", "water_blocks"):
+        for k, b in enumerate(getattr(s, key)):
+            if not (0 <= b.x0 < b.x1 <= L and 0 <= b.y0 < b.y1 <= H):
+                raise SceneError(f"{key}[{k}] = ({b.x0}, {b.x1}) x ({b.y0}, {b.y1}) is out of range: "
+                                 f"allowed 0 <= x0 < x1 <= {L}, 0 <= y0 < y1 <= {H}")
+    if s.initial.kind == "solitary":
+        a, d = s.initial.amplitude, s.wave_depth
+        if a <= 0:
+            raise SceneError("initial.amplitude = 0 is out of range: allowed > 0 for a solitary wave")
+        if a / d > SOLITARY_LIMIT:
+            raise SceneError(f"initial.amplitude / depth = {a / d:.3g} is out of range: allowed <= "
+                             f"{SOLITARY_LIMIT} (the solitary-wave limit)")
+        if not 0 < s.initial.crest_x < L:
+            raise SceneError(f"initial.crest_x = {s.initial.crest_x} is out of range: allowed 0 < x < {L}")
+        if s.water.level + a > H:
+            raise SceneError(f"initial.amplitude = {a} is out of range: crest above tank.height = {H}")
+    for t in s.output.times:
+        if not 0 < t <= s.numerics.t_end:
+            raise SceneError(f"output.times: {t} is out of range: allowed 0 < t <= numerics.t_end = "
+                             f"{s.numerics.t_end}")
+    if s.output.times != sorted(s.output.times):
+        raise SceneError("output.times: must be increasing")
+    for x in s.output.gauges:
+        if not 0 < x < L:
+            raise SceneError(f"output.gauges: {x} is out of range: allowed 0 < x < tank.length = {L}")
+    if s.numerics.dt:
+        u0 = initial_speed(s)
+        if u0 > 0 and s.numerics.dt > s.numerics.courant * dr / u0:
+            raise SceneError(f"numerics.dt = {s.numerics.dt} is out of range: allowed <= "
+                             f"{s.numerics.courant * dr / u0:.3g} = courant·dr/u_max at t = 0 (21)")
+
+
+def initial_speed(s):
+    """Largest speed of the initial condition: (26) or the Boussinesq form at the crest."""
+    if s.initial.kind != "solitary":
+        return 0.0
+    a, d, g = s.initial.amplitude, s.wave_depth, s.water.gravity
+    if s.initial.velocity == "paper":
+        return a * math.sqrt(g / d)
+    return math.sqrt(g * (d + a)) * a / (d + a)
+
+
+def load_scene(path, overrides=()):
+    """Read a TOML scene file, apply ``section.key=value`` overrides, check and resolve it."""
+    path = Path(path)
+    try:
+        raw = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise SceneError(f"{path}: no such scene file") from None
+    except tomllib.TOMLDecodeError as err:
+        raise SceneError(f"{path}: not valid TOML ({err})") from None
+    for assignment in overrides:
+        _apply_override(raw, assignment)
+    return parse_scene(raw, name=path.stem)

@@ -1,0 +1,202 @@
+"""One time step of the two-step projection (Cummins & Rudman 1999; Shao & Lo 2003), as a list of
+stages chosen by the scene.
+
+Read top to bottom, a rigid-bed step is:
+  neighbours at r_t → predictor (6), (8) → drift (7) → neighbours at r* → density (5) and free
+  surface (20) → pressure solve (11) → corrector (10), (12), (13) → health check.
+Other physics (porous friction, interface layers, particle shifting) are further stages put into
+the list by the builder; the stages here never test for them.
+"""
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from isph import operators
+from isph.kernels import KERNELS, kernel_value
+from isph.neighbours import Grid, find_pairs
+from isph.particles import DUMMY, FLUID
+from isph.pressure import solve_pressure
+
+
+class Unstable(RuntimeError):
+    """The run cannot go on; the message says when, where and why in one line."""
+
+
+@dataclass
+class State:
+    """Particles plus everything a step shares between its stages."""
+
+    particles: object
+    scene: object
+    h: float
+    kernel: int
+    grid: Grid
+    t: float = 0.0
+    step: int = 0
+    dt: float = 0.0
+    pairs: object = None
+    xs: np.ndarray = None  # predicted positions r*
+    ys: np.ndarray = None
+    us: np.ndarray = None  # predicted velocities u*
+    vs: np.ndarray = None
+    surface: np.ndarray = None
+    ppe: object = None
+    work: dict = field(default_factory=dict)
+
+    @property
+    def n_fluid(self):
+        return self.work["n_fluid"]
+
+    @property
+    def n_rows(self):
+        return self.work["n_rows"]
+
+
+def neighbours_now(s):
+    """Pairs at r_t, for the predictor."""
+    s.pairs = find_pairs(s.particles.x, s.particles.y, s.h, s.kernel, s.grid)
+
+
+def predictor(s):
+    """(6), (8): u* = u_t + (g + (μ/ρ)∇²u) Δt for the fluid particles."""
+    P, nf = s.particles, s.n_fluid
+    ax, ay = s.work["ax"], s.work["ay"]
+    operators.viscous_acceleration(nf, P.m, P.rho, P.u, P.v, s.scene.water.viscosity, s.pairs.ptr,
+                                   s.pairs.nbr, s.pairs.f, ax, ay)
+    s.us = P.u.copy()
+    s.vs = P.v.copy()
+    s.us[:nf] += ax[:nf] * s.dt
+    s.vs[:nf] += (ay[:nf] - s.scene.water.gravity) * s.dt
+
+
+def drift(s):
+    """(7): r* = r_t + u* Δt."""
+    P = s.particles
+    s.xs = P.x + s.us * s.dt
+    s.ys = P.y + s.vs * s.dt
+
+
+def neighbours_predicted(s):
+    """Pairs at r*, for the density, the pressure solve and the corrector."""
+    _inside_or_fail(s, s.xs, s.ys, "predicted position", margin=-s.scene.numerics.dr)
+    s.pairs = find_pairs(s.xs, s.ys, s.h, s.kernel, s.grid)
+
+
+def density_and_surface(s):
+    """(5) ρ* at r* for fluid and wall particles; (20) free surface where ρ* < β ρ0."""
+    P = s.particles
+    operators.density(s.n_rows, P.m, s.work["w0"], s.pairs.ptr, s.pairs.nbr, s.pairs.w, P.rho)
+    s.surface = P.rho < s.scene.numerics.beta * s.scene.water.density
+    s.surface[s.n_rows:] = False
+
+
+def pressure_solve(s):
+    """(11), then the dummies mirror their wall particles' pressure."""
+    P, sc = s.particles, s.scene
+    s.ppe = solve_pressure(sc.numerics.solver, s.n_rows, P.m, P.rho, sc.water.density, s.dt,
+                           s.surface, s.pairs, s.us, s.vs, sc.numerics.density_weight, P.p,
+                           sc.numerics.tolerance, sc.numerics.max_iterations)
+    if s.ppe.residual > max(sc.numerics.tolerance, 1e-12) * 10 or not np.isfinite(s.ppe.residual):
+        raise Unstable(f"step {s.step}, t = {s.t:.4f} s: pressure solve did not converge "
+                       f"(residual {s.ppe.residual:.3g} after {s.ppe.iterations} iterations)")
+    operators.mirror_dummy_pressure(P.p, P.parent, P.y, sc.water.density, sc.water.gravity, s.n_rows)
+
+
+def corrector(s):
+    """(10) Δu** = −∇p/ρ* Δt, (12) u = u* + Δu**, (13) r = r_t + (u_{t+1} + u_t)/2 Δt."""
+    P, nf = s.particles, s.n_fluid
+    ax, ay = s.work["ax"], s.work["ay"]
+    operators.pressure_acceleration(nf, P.m, P.rho, P.p, s.pairs.ptr, s.pairs.nbr, s.pairs.gx,
+                                    s.pairs.gy, ax, ay)
+    u_new = s.us[:nf] + ax[:nf] * s.dt
+    v_new = s.vs[:nf] + ay[:nf] * s.dt
+    P.x[:nf] += 0.5 * (u_new + P.u[:nf]) * s.dt
+    P.y[:nf] += 0.5 * (v_new + P.v[:nf]) * s.dt
+    P.u[:nf] = u_new
+    P.v[:nf] = v_new
+
+
+def wall_contact(s):
+    """Keep fluid particles at least dr/4 inside the tank walls, removing the velocity into the
+    wall. Near the free surface, wall and fluid particles both have p = 0 and the pressure alone
+    does not stop a particle from crossing the wall; the number of particles held back in each
+    step is recorded (``wall_contacts``), so how often this acts is part of the output."""
+    P, nf, L = s.particles, s.n_fluid, s.scene.tank.length
+    gap = 0.25 * s.scene.numerics.dr
+    x, y, u, v = P.x[:nf], P.y[:nf], P.u[:nf], P.v[:nf]
+    left, right, bottom = x < gap, x > L - gap, y < gap
+    x[left], u[left] = gap, np.maximum(u[left], 0.0)
+    x[right], u[right] = L - gap, np.minimum(u[right], 0.0)
+    y[bottom], v[bottom] = gap, np.maximum(v[bottom], 0.0)
+    s.work["wall_contacts"] = int(np.count_nonzero(left | right | bottom))
+
+
+def health_check(s):
+    """Stop at the first NaN, particle outside the tank, or speed above the bound."""
+    P, nf = s.particles, s.n_fluid
+    speed = np.hypot(P.u[:nf], P.v[:nf])
+    bad = np.flatnonzero(~np.isfinite(speed) | ~np.isfinite(P.p[:nf]))
+    if bad.size:
+        raise Unstable(f"step {s.step}, t = {s.t:.4f} s: particle {bad[0]} at ({P.x[bad[0]]:.4f}, "
+                       f"{P.y[bad[0]]:.4f}) m has a non-finite velocity or pressure")
+    fast = np.flatnonzero(speed > s.work["max_speed"])
+    if fast.size:
+        i = fast[np.argmax(speed[fast])]
+        raise Unstable(f"step {s.step}, t = {s.t:.4f} s: particle {i} at ({P.x[i]:.4f}, {P.y[i]:.4f}) m "
+                       f"moves at {speed[i]:.3g} m/s, above the bound {s.work['max_speed']:.3g} m/s")
+    _inside_or_fail(s, P.x, P.y, "position")
+
+
+def _inside_or_fail(s, x, y, what, margin=0.0):
+    """Fail if a fluid particle is not inside the tank (shrunk by ``margin``; < 0 widens it)."""
+    nf, L, H = s.n_fluid, s.scene.tank.length, s.scene.tank.height
+    xf, yf = x[:nf], y[:nf]
+    out = np.flatnonzero(~((xf > margin) & (xf < L - margin) & (yf > margin) & (yf < H - margin)))
+    if out.size:
+        i = out[0]
+        raise Unstable(f"step {s.step}, t = {s.t:.4f} s: particle {i} left the tank "
+                       f"({what} ({xf[i]:.4f}, {yf[i]:.4f}) m)")
+
+
+RIGID_STAGES = [neighbours_now, predictor, drift, neighbours_predicted, density_and_surface,
+                pressure_solve, corrector, wall_contact, health_check]
+
+
+class Stepper:
+    """Runs the stages of one step in order and keeps the wall time spent in each."""
+
+    def __init__(self, state, stages):
+        self.state = state
+        self.stages = list(stages)
+        self.seconds = {stage.__name__: 0.0 for stage in self.stages}
+
+    def step(self, dt):
+        s = self.state
+        s.dt = dt
+        for stage in self.stages:
+            t0 = time.perf_counter()
+            stage(s)
+            self.seconds[stage.__name__] += time.perf_counter() - t0
+        s.t += dt
+        s.step += 1
+
+
+def discretisation(scene):
+    """Smoothing length h = (h/dr)·dr, kernel id, and the cell grid over the tank and its walls."""
+    n = scene.numerics
+    h = n.h_over_dr * n.dr
+    L, H = scene.tank.length, scene.tank.height
+    return h, KERNELS[n.kernel], Grid.covering(-4 * n.dr, -4 * n.dr, L + 4 * n.dr, H + 4 * n.dr, h)
+
+
+def make_state(scene, particles):
+    """The shared state of a run: discretisation, work arrays, bounds."""
+    h, kernel, grid = discretisation(scene)
+    P = particles
+    max_speed = scene.numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * scene.water.level)
+    work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
+            "n_fluid": int(np.count_nonzero(P.kind == FLUID)),
+            "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed}
+    return State(particles=P, scene=scene, h=h, kernel=kernel, grid=grid, work=work)

@@ -1,0 +1,61 @@
+"""Every bad input gives a one-line error naming the key and the allowed range, exit 2, no file."""
+
+import subprocess
+import sys
+
+import pytest
+
+from isph.scene import SceneError, load_scene
+
+BAD = [  # (override, words the message must contain)
+    ("numerics.dr=0", "numerics.dr"),
+    ("numerics.dr=-0.01", "numerics.dr"),
+    ("numerics.dr='fine'", "numerics.dr"),
+    ("numerics.t_end=0", "numerics.t_end"),
+    ("numerics.kernel='gaussian'", "numerics.kernel"),
+    ("numerics.h_over_dr=3", "numerics.h_over_dr"),
+    ("numerics.beta=1.5", "numerics.beta"),
+    ("numerics.solver='gmres'", "numerics.solver"),
+    ("numerics.dt=0.05", "numerics.dt"),
+    ("numerics.bogus=1", "numerics.bogus"),
+    ("water.level=0.5", "water.level"),
+    ("water.gravity=true", "water.gravity"),
+    ("initial.amplitude=0.2", "initial.amplitude / depth"),
+    ("initial.crest_x=5.0", "initial.crest_x"),
+    ("output.times=[0.5, 2.0]", "output.times"),
+    ("output.gauges=[7.0]", "output.gauges"),
+    ("tank.colour='red'", "tank.colour"),
+    ("nosection.key=1", "--set"),
+]
+
+
+@pytest.mark.parametrize("override, words", BAD)
+def test_bad_value_is_rejected_with_the_key_named(scenes, override, words):
+    with pytest.raises(SceneError) as err:
+        load_scene(scenes / "solitary_rigid.toml", [override])
+    message = str(err.value)
+    assert words in message and "\n" not in message
+
+
+def test_missing_file_and_unknown_section(tmp_path, scenes):
+    with pytest.raises(SceneError, match="no such scene file"):
+        load_scene(tmp_path / "nope.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text((scenes / "still_tank.toml").read_text() + "\n[porosity]\nn = 0.3\n")
+    with pytest.raises(SceneError, match="porosity: unknown section"):
+        load_scene(bad)
+
+
+def test_overrides_and_defaults_resolve(scenes):
+    s = load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02"])
+    assert s.numerics.dr == 0.02 and s.numerics.kernel == "cubic" and s.wave_depth == 0.2
+
+
+@pytest.mark.parametrize("override", ["numerics.dr=0", "initial.amplitude=0.2", "numerics.bogus=1"])
+def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, override):
+    out = tmp_path / "x.nc"
+    proc = subprocess.run([sys.executable, "-m", "isph.cli", "run", str(scenes / "solitary_rigid.toml"),
+                           "-o", str(out), "--set", override], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
+    assert not out.exists()
