@@ -8,7 +8,7 @@ import json
 import numpy as np
 import xarray as xr
 
-from isph.kernels import KERNELS
+from isph.kernels import KERNELS, kernel_value
 from isph.surface import surface_height
 from isph.theory import mean_relative_error, solitary_celerity, solitary_elevation
 
@@ -71,6 +71,23 @@ def rigid_validation(ds):
         "crest_height_mre_percent": mean_relative_error(height, np.full_like(height, a)),
         "profile_rms_over_a": {f"{tt:g}": profile_rms(ds, tt) for tt in times},
     }
+
+
+def bed_pressure(ds, t, margin=0.1):
+    """Mean pressure on the bed line y = 0, Shepard-interpolated from the fluid, wall and dummy
+    particles at the output time nearest t, over stations that keep ``margin`` × L from the walls."""
+    sc = ds.attrs["scene"]
+    n = sc["numerics"]
+    h, L = n["h_over_dr"] * n["dr"], sc["tank"]["length"]
+    snap = ds.sel(time=t, method="nearest")
+    x, y, p = snap["x"].values, snap["y"].values, snap["p"].values
+    kernel = KERNELS[n["kernel"]]
+    values = []
+    for xq in np.arange(margin * L, (1 - margin) * L, n["dr"]):
+        near = np.flatnonzero((np.abs(x - xq) < 2 * h) & (np.abs(y) < 2 * h))
+        w = np.array([kernel_value(kernel, float(np.hypot(x[j] - xq, y[j])), h) for j in near])
+        values.append(np.sum(w * p[near]) / np.sum(w))
+    return float(np.mean(values))
 
 
 def describe(path):

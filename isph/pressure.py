@@ -74,48 +74,55 @@ def _matvec(indptr, indices, data, x, out):
 
 
 @jit
-def _dot(a, b):
-    s = 0.0
-    for i in range(a.size):
-        s += a[i] * b[i]
-    return s
-
-
-@jit
 def pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations):
     """Conjugate gradients with a Jacobi preconditioner, warm-started from x (updated in place).
 
-    Returns (iterations, relative residual ‖b − Ax‖/‖b‖).
+    Returns (iterations, relative residual ‖b − Ax‖/‖b‖). The vector updates are fused loops, so
+    an iteration costs one sparse product and two passes over the vectors.
     """
     n = b.size
     inv_diag = np.empty(n)
     for i in range(n):
         inv_diag[i] = 1.0 / data[indptr[i]]  # the diagonal is stored first in each row
     r = np.empty(n)
+    z = np.empty(n)
+    q = np.empty(n)
     _matvec(indptr, indices, data, x, r)
-    r = b - r
-    bnorm = np.sqrt(_dot(b, b))
-    if bnorm == 0.0:
+    bb = 0.0
+    rr = 0.0
+    rz = 0.0
+    for i in range(n):
+        r[i] = b[i] - r[i]
+        z[i] = r[i] * inv_diag[i]
+        bb += b[i] * b[i]
+        rr += r[i] * r[i]
+        rz += r[i] * z[i]
+    if bb == 0.0:
         x[:] = 0.0
         return 0, 0.0
-    z = r * inv_diag
     d = z.copy()
-    rz = _dot(r, z)
-    q = np.empty(n)
     it = 0
-    rnorm = np.sqrt(_dot(r, r))
-    while rnorm > rtol * bnorm and it < max_iterations:
+    limit = rtol * rtol * bb
+    while rr > limit and it < max_iterations:
         _matvec(indptr, indices, data, d, q)
-        alpha = rz / _dot(d, q)
-        x += alpha * d
-        r -= alpha * q
-        z = r * inv_diag
-        rz_new = _dot(r, z)
-        d = z + (rz_new / rz) * d
+        dq = 0.0
+        for i in range(n):
+            dq += d[i] * q[i]
+        alpha = rz / dq
+        rr = 0.0
+        rz_new = 0.0
+        for i in range(n):
+            x[i] += alpha * d[i]
+            r[i] -= alpha * q[i]
+            z[i] = r[i] * inv_diag[i]
+            rr += r[i] * r[i]
+            rz_new += r[i] * z[i]
+        beta = rz_new / rz
         rz = rz_new
+        for i in range(n):
+            d[i] = z[i] + beta * d[i]
         it += 1
-        rnorm = np.sqrt(_dot(r, r))
-    return it, rnorm / bnorm
+    return it, np.sqrt(rr / bb)
 
 
 @dataclass

@@ -1,0 +1,52 @@
+"""Benchmark: particle-steps per second and the time per step of each stage, over particle
+spacings, with the JIT compile time reported apart. Prints figures; asserts nothing."""
+
+import json
+import time
+
+import numpy as np
+
+from isph.build import build
+from isph.scene import load_scene
+
+
+def measure(scene, steps):
+    """Seconds per step of each stage, after one untimed step (which compiles or loads the JIT cache)."""
+    t0 = time.perf_counter()
+    state, stepper = build(scene)
+    stepper.step(scene.numerics.dt or scene.numerics.dt_max)
+    first = time.perf_counter() - t0
+    stepper.seconds = dict.fromkeys(stepper.seconds, 0.0)
+    iterations = []
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        stepper.step(scene.numerics.dt or scene.numerics.dt_max)
+        iterations.append(state.ppe.iterations)
+    wall = time.perf_counter() - t0
+    n = state.particles.n
+    return {"dr": scene.numerics.dr, "solver": scene.numerics.solver, "particles": n, "steps": steps,
+            "first_step_seconds": first, "seconds_per_step": wall / steps,
+            "particle_steps_per_second": n * steps / wall, "ppe_iterations_mean": float(np.mean(iterations)),
+            "stage_seconds_per_step": {k: v / steps for k, v in stepper.seconds.items()}}
+
+
+def main(args):
+    rows = []
+    for solver in args.solver:
+        for dr in args.dr:
+            scene = load_scene(args.scene, [f"numerics.dr={dr}", f"numerics.solver='{solver}'"])
+            row = measure(scene, args.steps)
+            rows.append(row)
+            stages = ", ".join(f"{k} {1e3 * v:.2f}" for k, v in row["stage_seconds_per_step"].items())
+            print(f"dr={dr:<7g} solver={solver:<6} N={row['particles']:<6} "
+                  f"{1e3 * row['seconds_per_step']:7.2f} ms/step  {row['particle_steps_per_second']:.3g} "
+                  f"particle-steps/s  PPE its {row['ppe_iterations_mean']:.0f}  first step (JIT) "
+                  f"{row['first_step_seconds']:.1f} s\n    ms/step: {stages}", flush=True)
+        if len({r["particles"] for r in rows if r["solver"] == solver}) > 1:
+            sel = [r for r in rows if r["solver"] == solver]
+            slope = np.polyfit(np.log([r["particles"] for r in sel]), np.log([r["seconds_per_step"] for r in sel]), 1)[0]
+            print(f"solver={solver}: time per step grows as N^{slope:.2f}")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=1)
+    return 0

@@ -1,0 +1,99 @@
+"""Whole runs through the command line: the hydrostatic tank, a coarse solitary wave, the output
+file's layout, and a run that goes unstable."""
+
+import json
+import subprocess
+import sys
+
+import netCDF4
+import numpy as np
+import pytest
+
+from isph.analysis import bed_pressure, open_result, rigid_validation
+from isph.theory import solitary_celerity
+
+
+def run_cli(scene, out, *overrides):
+    args = [sys.executable, "-m", "isph.cli", "run", str(scene), "-o", str(out)]
+    for o in overrides:
+        args += ["--set", o]
+    return subprocess.run(args, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def still(tmp_path_factory, scenes):
+    out = tmp_path_factory.mktemp("still") / "still.nc"
+    proc = run_cli(scenes / "still_tank.toml", out)
+    assert proc.returncode == 0, proc.stderr
+    return open_result(out)
+
+
+@pytest.fixture(scope="module")
+def coarse_wave(tmp_path_factory, scenes):
+    out = tmp_path_factory.mktemp("wave") / "wave.nc"
+    proc = run_cli(scenes / "solitary_rigid.toml", out, "numerics.dr=0.02")
+    assert proc.returncode == 0, proc.stderr
+    return open_result(out)
+
+
+def test_hydrostatic_tank_keeps_its_particles_in_the_tank(still):
+    last = still.isel(time=-1)
+    fluid = still["kind"].values == 0
+    L, H = still.attrs["scene"]["tank"]["length"], still.attrs["scene"]["tank"]["height"]
+    x, y = last["x"].values[fluid], last["y"].values[fluid]
+    assert np.all((x > 0) & (x < L) & (y > 0) & (y < H))
+    assert float(last["time"]) == pytest.approx(1.0)
+
+
+@pytest.mark.xfail(strict=True, reason="measured 1783 Pa vs ρgd = 1960 Pa (-9 %) after 1 s (1954 Pa at "
+                   "0.5 s): the lattice breaks up from the side walls and the tank sloshes")
+def test_hydrostatic_bed_pressure_within_2_percent(still):
+    sc = still.attrs["scene"]
+    expected = sc["water"]["density"] * sc["water"]["gravity"] * sc["water"]["level"]
+    assert bed_pressure(still, 1.0) == pytest.approx(expected, rel=0.02)
+
+
+@pytest.mark.xfail(strict=True, reason="measured max |u| = 0.24 m/s after 1 s, target 0.014 m/s")
+def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
+    sc = still.attrs["scene"]
+    last = still.isel(time=-1)
+    fluid = still["kind"].values == 0
+    speed = np.hypot(last["u"].values[fluid], last["v"].values[fluid])
+    assert speed.max() < 0.01 * np.sqrt(sc["water"]["gravity"] * sc["water"]["level"])
+
+
+def test_coarse_solitary_wave_celerity(coarse_wave):
+    """At dr = 0.02 m (10 particles over the depth) the crest still moves at c = √(g(d+a)) within
+    the 2 % bar of the dr = 0.01 m validation (measured: +0.1 %)."""
+    v = rigid_validation(coarse_wave)
+    assert v["celerity"] == pytest.approx(solitary_celerity(0.06, 0.2, 9.8), rel=0.02)
+
+
+def test_output_layout_and_provenance(coarse_wave, tmp_path):
+    ds = coarse_wave
+    at = ds.attrs
+    assert at["Conventions"].startswith("CF-") and at["featureType"] == "trajectory"
+    assert at["status"] == "complete"
+    for key in ("history", "source", "date_created", "git_commit", "git_dirty", "versions"):
+        assert key in at
+    assert json.loads(at["versions"])["numba"]
+    assert ds["trajectory"].attrs["cf_role"] == "trajectory_id"
+    assert ds["x"].dims == ("trajectory", "time")
+    for name, var in ds.variables.items():
+        assert "units" in var.attrs and "long_name" in var.attrs, name
+    times = ds["time"].values
+    assert times[0] == 0.0 and np.allclose(times[1:], ds.attrs["scene"]["output"]["times"])
+    assert ds.attrs["scene"]["numerics"]["dr"] == 0.02
+    assert np.all(ds["ppe_residual"].values <= ds.attrs["scene"]["numerics"]["tolerance"] * 1.0001)
+    assert ds.sizes["step"] == at["steps"]
+
+
+def test_unstable_run_stops_loudly_and_keeps_its_file(tmp_path, scenes):
+    """A speed bound far below the wave's speed must stop the run at once, exit 3, file marked."""
+    out = tmp_path / "bad.nc"
+    proc = run_cli(scenes / "solitary_rigid.toml", out, "numerics.dr=0.02", "numerics.max_speed=0.1")
+    assert proc.returncode == 3
+    assert "above the bound" in proc.stderr and proc.stderr.count("\n") == 1
+    with netCDF4.Dataset(out) as ds:
+        assert ds.status == "failed" and "step" in ds.failure
+        assert ds.dimensions["time"].size == 1  # the initial fields were written
