@@ -10,7 +10,8 @@ import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
 from isph.surface import surface_height
-from isph.theory import mean_relative_error, solitary_celerity, solitary_elevation
+from isph.theory import (hydraulic_conductivity, mean_relative_error, permeability, porous_wave_height,
+                         solitary_celerity, solitary_elevation)
 
 VALIDATION_WINDOW = (0.1, 1.2)  # s: the paper's Figs 4-6 span
 PROFILE_EXTENT = 0.05  # profiles are compared where (25) exceeds this fraction of a
@@ -110,3 +111,30 @@ def describe(path):
         lines.append("  profile RMS / a: " + ", ".join(f"t={k}: {r:.3f}"
                                                       for k, r in v["profile_rms_over_a"].items()))
     return "\n".join(lines)
+
+
+def porous_validation(ds, rigid=None):
+    """Crest height H over the porous bed against (27)-(28), as a function of the distance x the
+    crest has travelled; with ``rigid`` (the same wave over a rigid bed) also H_porous/H_rigid
+    against (27)/H_i, which takes the numerical damping out."""
+    sc = ds.attrs["scene"]
+    a, d, x0, g = _wave(sc)
+    bed = sc["porous"][0]
+    nu = sc["water"]["viscosity"] / sc["water"]["density"]
+    if bed["grain_diameter"]:
+        k_p = permeability(bed["porosity"], bed["grain_diameter"])
+    else:
+        k_p = bed["permeability"]
+    K = hydraulic_conductivity(k_p, nu, g)
+    t, height, position = crest_history(ds, (VALIDATION_WINDOW[0], sc["numerics"]["t_end"]))
+    x = position - x0
+    theory = porous_wave_height(x, a, d, bed["y1"] - bed["y0"], K, g)
+    out = {"K": K, "k_p": k_p, "x_range": [float(x.min()), float(x.max())],
+           "height_mre_percent": mean_relative_error(height, theory),
+           "x": x.tolist(), "height": height.tolist(), "theory": theory.tolist(), "t": t.tolist()}
+    if rigid is not None:
+        rt, rh, _ = crest_history(rigid, (VALIDATION_WINDOW[0], sc["numerics"]["t_end"]))
+        ratio = height / np.interp(t, rt, rh)
+        out["ratio"] = ratio.tolist()
+        out["ratio_mre_percent"] = mean_relative_error(ratio, theory / a)
+    return out

@@ -1,16 +1,34 @@
 """From a scene to a ready-to-step state: particles, masses (4), and the list of stages."""
 
+from isph import porous
 from isph.particles import build_particles
-from isph.stepper import RIGID_STAGES, Stepper, discretisation, make_state
+from isph.stepper import RIGID_STAGES, Stepper, discretisation, make_state, predictor, pressure_solve
 
 
 def stages_for(scene):
     """The stages a scene needs, in order; physics a scene does not declare is not in the list."""
-    return list(RIGID_STAGES)
+    stages = list(RIGID_STAGES)
+    if not scene.porous:
+        return stages
+
+    def insert_after(stage, *new):
+        k = stages.index(stage) + 1
+        stages[k:k] = new
+
+    stages.insert(0, porous.porous_media)
+    insert_after(predictor, porous.porous_drag)
+    if scene.interface.model == "paper":
+        insert_after(porous.porous_drag, porous.interface_velocity)
+        insert_after(pressure_solve, porous.interface_pressure)
+    elif scene.interface.model == "averaged":
+        insert_after(pressure_solve, porous.averaged_interface_pressure)
+    return stages
 
 
 def build(scene):
     """Particles and stepper for ``scene``."""
     h, kernel, _ = discretisation(scene)
     state = make_state(scene, build_particles(scene, h, kernel))
+    if scene.porous:
+        state.work.update(porous.porous_work(scene))
     return state, Stepper(state, stages_for(scene))

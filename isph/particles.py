@@ -81,7 +81,7 @@ def _water(scene, X, Y, layers):
 
 
 def _initial_velocity(scene, eta):
-    """(26) u = η √(g/d), or the Boussinesq-consistent u = c η/(d + η)."""
+    """(26) u = η √(g/d), or the Boussinesq-consistent u = c η/(d + η); zero in porous blocks."""
     g, d, a = scene.water.gravity, scene.wave_depth, scene.initial.amplitude
     if scene.initial.kind != "solitary":
         return np.zeros_like(eta)
@@ -108,7 +108,10 @@ def build_particles(scene, h, kernel):
     X, Y = _lattice(scene)
     layers = _solid_layers(scene, X, Y)
     water, under_wave, eta = _water(scene, X, Y, layers)
-    u0 = np.where(under_wave, _initial_velocity(scene, eta), 0.0)
+    in_porous = np.zeros_like(water)
+    for b in scene.porous:
+        in_porous |= (X > b.x0) & (X < b.x1) & (Y > b.y0) & (Y < b.y1)
+    u0 = np.where(under_wave & ~in_porous, _initial_velocity(scene, eta), 0.0)
     groups = [(water, FLUID), ((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
     x = np.concatenate([X[mask] for mask, _ in groups])
     y = np.concatenate([Y[mask] for mask, _ in groups])

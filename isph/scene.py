@@ -34,7 +34,8 @@ class Tank:
 
 @dataclass(frozen=True)
 class Water:
-    level: float = _spec("still-water level above the tank bottom (m)", gt=0.0)
+    level: float = _spec("still-water level above the tank bottom (m); 0: water only in water_blocks",
+                         ge=0.0)
     density: float = _spec("reference density ρ0 (kg/m³)", 1000.0, gt=0.0)
     viscosity: float = _spec("dynamic viscosity μ (Pa·s)", 0.001, ge=0.0, le=10.0)
     gravity: float = _spec("gravitational acceleration g (m/s²)", 9.8, gt=0.0, le=100.0)
@@ -59,6 +60,28 @@ class Block:
 
 
 @dataclass(frozen=True)
+class PorousBlock:
+    x0: float = _spec("left edge (m)")
+    x1: float = _spec("right edge (m)")
+    y0: float = _spec("bottom edge (m)")
+    y1: float = _spec("top edge (m)")
+    porosity: float = _spec("porosity n", gt=0.0, lt=1.0)
+    grain_diameter: float = _spec("grain diameter d (m) for (18)-(19); 0: give permeability", 0.0,
+                                  ge=0.0, le=1.0)
+    permeability: float = _spec("intrinsic permeability k_p (m²) when no grain diameter", 0.0, ge=0.0)
+    forchheimer: float = _spec("c_f when no grain diameter", 0.0, ge=0.0)
+
+
+@dataclass(frozen=True)
+class Interface:
+    model: str = _spec("water/porous interface: the paper's (22)-(24) layer, Gui et al.'s averaged "
+                       "4 dr layer, or none", "paper", choices=("paper", "averaged", "none"))
+    width: float = _spec("B, the layer width of (22)-(24) (m); 0 means dr", 0.0, ge=0.0)
+    search_width: float = _spec("width of the search rectangle for equivalent particles (m); 0 means dr/2",
+                                0.0, ge=0.0)
+
+
+@dataclass(frozen=True)
 class Numerics:
     dr: float = _spec("initial particle spacing (m)", gt=0.0, le=1.0)
     t_end: float = _spec("simulated time (s)", gt=0.0, le=1000.0)
@@ -70,10 +93,12 @@ class Numerics:
     beta: float = _spec("free-surface threshold β in (20)", 0.98, gt=0.0, lt=1.0)
     density_weight: float = _spec("α: PPE source α(ρ0 − ρ*)/(ρ*Δt²) + (1 − α)∇·u*/Δt; 1 is (11)", 0.1,
                                   ge=0.0, le=1.0)
+    drag: str = _spec("integration of the porous friction over a step", "exact",
+                      choices=("exact", "explicit"))
     solver: str = _spec("pressure solver", "cg", choices=("cg", "amg", "direct"))
     tolerance: float = _spec("relative residual of the pressure solve", 1e-6, gt=0.0, le=0.01)
     max_iterations: int = _spec("iterations allowed to the pressure solve", 2000, ge=1)
-    max_speed: float = _spec("speed that stops the run as unstable (m/s); 0: 10√(g·level)", 0.0, ge=0.0)
+    max_speed: float = _spec("speed that stops the run as unstable (m/s); 0: 10√(g·tank.height)", 0.0, ge=0.0)
 
 
 @dataclass(frozen=True)
@@ -95,6 +120,8 @@ class Scene:
     output: Output = _spec("what is written", Output())
     solids: list = _spec("solid blocks inside the tank", [])
     water_blocks: list = _spec("extra rectangles of water (e.g. a dam-break column)", [])
+    porous: list = _spec("porous blocks", [])
+    interface: Interface = _spec("water/porous interface", Interface())
 
     @property
     def wave_depth(self):
@@ -108,8 +135,9 @@ class Scene:
         return json.dumps(self.to_dict(), sort_keys=True)
 
 
-SECTIONS = {"tank": Tank, "water": Water, "numerics": Numerics, "initial": Initial, "output": Output}
-BLOCK_LISTS = {"solids": Block, "water_blocks": Block}
+SECTIONS = {"tank": Tank, "water": Water, "numerics": Numerics, "initial": Initial, "output": Output,
+            "interface": Interface}
+BLOCK_LISTS = {"solids": Block, "water_blocks": Block, "porous": PorousBlock}
 
 
 def _bounds_text(meta):
@@ -196,16 +224,32 @@ def check_scene(s):
     L, H, dr = s.tank.length, s.tank.height, s.numerics.dr
     if s.water.level > H:
         raise SceneError(f"water.level = {s.water.level} is out of range: allowed <= tank.height = {H}")
-    if dr > min(L, s.water.level) / 4:
-        raise SceneError(f"numerics.dr = {dr} is out of range: allowed <= {min(L, s.water.level) / 4} "
+    if s.water.level == 0 and not s.water_blocks:
+        raise SceneError("water.level = 0 is out of range: allowed > 0 unless [[water_blocks]] give the water")
+    span = min(L, s.water.level or H)
+    if dr > span / 4:
+        raise SceneError(f"numerics.dr = {dr} is out of range: allowed <= {span / 4} "
                          "(four particles across the water depth and the tank)")
     for key in ("solids", "water_blocks"):
         for k, b in enumerate(getattr(s, key)):
             if not (0 <= b.x0 < b.x1 <= L and 0 <= b.y0 < b.y1 <= H):
                 raise SceneError(f"{key}[{k}] = ({b.x0}, {b.x1}) x ({b.y0}, {b.y1}) is out of range: "
                                  f"allowed 0 <= x0 < x1 <= {L}, 0 <= y0 < y1 <= {H}")
+    for k, b in enumerate(s.porous):
+        if not (0 <= b.x0 < b.x1 <= L and 0 <= b.y0 < b.y1 <= H):
+            raise SceneError(f"porous[{k}] = ({b.x0}, {b.x1}) x ({b.y0}, {b.y1}) is out of range: "
+                             f"allowed 0 <= x0 < x1 <= {L}, 0 <= y0 < y1 <= {H}")
+        covered = b.y1 <= s.water.level or any(
+            w.x0 < b.x1 and w.x1 > b.x0 and w.y0 <= b.y1 <= w.y1 for w in s.water_blocks)
+        if not covered:
+            raise SceneError(f"porous[{k}].y1 = {b.y1} is out of range: allowed <= water.level = "
+                             f"{s.water.level} (the porous layer must start under water)")
+        if not (b.grain_diameter or b.permeability):
+            raise SceneError(f"porous[{k}]: give grain_diameter (> 0) or permeability (> 0)")
     if s.initial.kind == "solitary":
         a, d = s.initial.amplitude, s.wave_depth
+        if d <= 0:
+            raise SceneError("initial.depth = 0 is out of range: a solitary wave needs water.level > 0 or depth > 0")
         if a <= 0:
             raise SceneError("initial.amplitude = 0 is out of range: allowed > 0 for a solitary wave")
         if a / d > SOLITARY_LIMIT:

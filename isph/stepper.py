@@ -195,7 +195,7 @@ def make_state(scene, particles):
     """The shared state of a run: discretisation, work arrays, bounds."""
     h, kernel, grid = discretisation(scene)
     P = particles
-    max_speed = scene.numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * scene.water.level)
+    max_speed = scene.numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * scene.tank.height)
     work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
             "n_fluid": int(np.count_nonzero(P.kind == FLUID)),
             "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed}

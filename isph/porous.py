@@ -1,0 +1,159 @@
+"""Porous media: Darcy–Forchheimer friction (17)-(19) and the water/porous interface (22)-(24).
+
+A fluid particle obeys (17) while it is inside a porous block, decided from its position every
+step; elsewhere (15). Inside, the predictor gains the friction
+−(ν n/k_p) u − (c_f n²/√k_p) u|u| = −(a + b|u|) u, integrated over the step either exactly
+(stable for any Δt) or by explicit Euler (stable only for Δt < 2/(a + 2b|u|)).
+"""
+
+import math
+
+import numpy as np
+
+from isph.jit import jit, pjit, prange
+from isph.theory import forchheimer, permeability
+
+def friction_coefficients(block, nu):
+    """(a, b) of the friction −(a + b|u|)u in (17): a = ν n/k_p, b = c_f n²/√k_p."""
+    n = block.porosity
+    if block.grain_diameter:
+        k_p = permeability(n, block.grain_diameter)
+        c_f = forchheimer(n, block.grain_diameter, k_p)
+    else:
+        k_p, c_f = block.permeability, block.forchheimer
+    return nu * n / k_p, c_f * n * n / math.sqrt(k_p)
+
+
+def explicit_limit(a, b, speed):
+    """Largest Δt for which explicit Euler on du/dt = −(a + b|u|)u is stable: 2/(a + 2b|u|)."""
+    return 2.0 / (a + 2.0 * b * speed)
+
+
+@jit
+def drag_factor(a, b, speed, dt, exact):
+    """u(t+Δt)/u(t) for du/dt = −(a + b|u|)u: exactly
+    a e^{−aΔt} / (a + b|u|(1 − e^{−aΔt})) (1/(1 + b|u|Δt) when a = 0), or 1 − (a + b|u|)Δt."""
+    if not exact:
+        return 1.0 - (a + b * speed) * dt
+    if a == 0.0:
+        return 1.0 / (1.0 + b * speed * dt)
+    decay = math.exp(-a * dt)
+    return a * decay / (a + b * speed * (1.0 - decay))
+
+
+@pjit
+def apply_drag(nf, u, v, a, b, dt, exact):
+    """Scale the predicted velocity of the particles with friction (a or b > 0) in place."""
+    for i in prange(nf):
+        if a[i] > 0.0 or b[i] > 0.0:
+            f = drag_factor(a[i], b[i], math.sqrt(u[i] ** 2 + v[i] ** 2), dt, exact)
+            u[i] *= f
+            v[i] *= f
+
+
+def classify(x, y, blocks, coefficients):
+    """Per particle: porosity n (1 in water) and the friction coefficients a, b (0 in water)."""
+    n = np.ones(x.size)
+    a = np.zeros(x.size)
+    b = np.zeros(x.size)
+    for block, (ak, bk) in zip(blocks, coefficients):
+        inside = (x > block.x0) & (x < block.x1) & (y > block.y0) & (y < block.y1)
+        n[inside], a[inside], b[inside] = block.porosity, ak, bk
+    return n, a, b
+
+
+@jit
+def equivalents(x_upper, y_upper, x_lower, y_lower, half_width):
+    """(22)-(24): for each upper half-layer particle, the nearest lower half-layer particle with
+    |x_j − x_i| ≤ half_width (the paper's search rectangle of width dr/2), or −1.
+    ``x_lower`` must be sorted."""
+    out = np.full(x_upper.size, -1, np.int64)
+    for i in range(x_upper.size):
+        lo = np.searchsorted(x_lower, x_upper[i] - half_width)
+        hi = np.searchsorted(x_lower, x_upper[i] + half_width, side="right")
+        best = np.inf
+        for j in range(lo, hi):
+            d2 = (x_lower[j] - x_upper[i]) ** 2 + (y_lower[j] - y_upper[i]) ** 2
+            if d2 < best:
+                best = d2
+                out[i] = j
+    return out
+
+
+@jit
+def window_average(x, p, half_width):
+    """Mean of p over the particles within |x_j − x_i| ≤ half_width of each one (x sorted)."""
+    out = np.empty(x.size)
+    for i in range(x.size):
+        lo = np.searchsorted(x, x[i] - half_width)
+        hi = np.searchsorted(x, x[i] + half_width, side="right")
+        out[i] = np.mean(p[lo:hi])
+    return out
+
+
+# Stages (see isph.stepper): put into a scene's step by isph.build only when it has porous blocks.
+
+def porous_media(s):
+    """Which particles are inside a porous block now, with their porosity and friction."""
+    P, nf, w = s.particles, s.n_fluid, s.work
+    w["porosity"], w["drag_a"], w["drag_b"] = classify(P.x[:nf], P.y[:nf], s.scene.porous, w["friction"])
+
+
+def porous_drag(s):
+    """The friction of (17) on the predicted velocity, exactly or by explicit Euler over Δt."""
+    w = s.work
+    apply_drag(s.n_fluid, s.us, s.vs, w["drag_a"], w["drag_b"], s.dt, s.scene.numerics.drag == "exact")
+
+
+def _half_layers(s, block):
+    """Fluid particles in the upper (water) and lower (porous) half-layers of width B/2 on each
+    side of the block's top face y1, within its x extent, at r_t."""
+    P, nf = s.particles, s.n_fluid
+    x, y = P.x[:nf], P.y[:nf]
+    half = 0.5 * s.work["interface_width"]
+    across = (x > block.x0) & (x < block.x1)
+    upper = np.flatnonzero(across & (y >= block.y1) & (y < block.y1 + half))
+    lower = np.flatnonzero(across & (y < block.y1) & (y >= block.y1 - half))
+    return upper, lower[np.argsort(x[lower], kind="stable")]
+
+
+def interface_velocity(s):
+    """(22), (23): each upper half-layer particle takes n times the predicted velocity of its
+    equivalent particle in the lower half-layer; the pairs are kept for (24)."""
+    P, w = s.particles, s.work
+    w["interface_pairs"] = []
+    for block in s.scene.porous:
+        upper, lower = _half_layers(s, block)
+        eq = equivalents(P.x[upper], P.y[upper], P.x[lower], P.y[lower], 0.5 * w["search_width"])
+        found = eq >= 0
+        i, j = upper[found], lower[eq[found]]
+        s.us[i] = block.porosity * s.us[j]
+        s.vs[i] = block.porosity * s.vs[j]
+        w["interface_pairs"].append((i, j))
+
+
+def interface_pressure(s):
+    """(24) with the viscous part dropped (μ ∂v/∂y ≪ p): p_w = p_p across the layer."""
+    p = s.particles.p
+    for i, j in s.work["interface_pairs"]:
+        p[i] = p[j]
+
+
+def averaged_interface_pressure(s):
+    """Gui et al. (2015): in a layer 4 dr wide on the block's top face, each particle's pressure
+    becomes the mean over the layer's particles within 2 dr of it horizontally."""
+    P, nf, dr = s.particles, s.n_fluid, s.scene.numerics.dr
+    x, y = s.xs[:nf], s.ys[:nf]
+    for block in s.scene.porous:
+        layer = np.flatnonzero((x > block.x0) & (x < block.x1) & (np.abs(y - block.y1) < 2 * dr)
+                               & ~s.surface[:nf])
+        layer = layer[np.argsort(x[layer], kind="stable")]
+        P.p[layer] = window_average(x[layer], P.p[layer], 2 * dr)
+
+
+def porous_work(scene):
+    """The arrays and constants the porous stages share, for State.work."""
+    nu = scene.water.viscosity / scene.water.density
+    i, dr = scene.interface, scene.numerics.dr
+    return {"friction": [friction_coefficients(b, nu) for b in scene.porous],
+            "interface_width": i.width or dr, "search_width": i.search_width or 0.5 * dr}
