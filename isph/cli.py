@@ -5,7 +5,6 @@ that goes unstable ends with exit status 3, its file kept and marked "failed".
 """
 
 import argparse
-import json
 import sys
 from pathlib import Path
 

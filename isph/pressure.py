@@ -15,6 +15,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from isph.amg import AMGSolver
 from isph.jit import jit, pjit, prange
 
 
@@ -83,7 +84,9 @@ def pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations):
     n = b.size
     inv_diag = np.empty(n)
     for i in range(n):
-        inv_diag[i] = 1.0 / data[indptr[i]]  # the diagonal is stored first in each row
+        for k in range(indptr[i], indptr[i + 1]):
+            if indices[k] == i:
+                inv_diag[i] = 1.0 / data[k]
     r = np.empty(n)
     z = np.empty(n)
     q = np.empty(n)
@@ -133,34 +136,31 @@ class SolveReport:
     solve_seconds: float
 
 
-def _solve_amg(A, b, x, rtol, max_iterations):
-    import pyamg
+class PressureSolver:
+    """Assembles and solves the PPE each step with one method: "amg" (CG preconditioned by a
+    reused smoothed-aggregation hierarchy, isph.amg), "cg" (CG with a Jacobi preconditioner) or
+    "direct" (SuperLU), warm-started from the last pressure."""
 
-    residuals = []
-    ml = pyamg.smoothed_aggregation_solver(A, symmetry="hermitian")
-    x[:] = ml.solve(b, x0=x, tol=rtol, maxiter=max_iterations, accel="cg", residuals=residuals)
-    return len(residuals) - 1
+    def __init__(self, method, rtol, max_iterations):
+        self.method, self.rtol, self.max_iterations = method, rtol, max_iterations
+        self.amg = AMGSolver() if method == "amg" else None
 
-
-def _solve_direct(A, b, x):
-    x[:] = spla.spsolve(A.tocsc(), b)
-    return 1
-
-
-def solve_pressure(method, n, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p, rtol, max_iterations):
-    """Assemble and solve the PPE for rows 0..n-1, warm-started from p[:n] (updated in place)."""
-    t0 = time.perf_counter()
-    indptr, indices, data, b = assemble(n, m, rho, rho0, dt, surface, pairs.ptr, pairs.nbr, pairs.f,
-                                        pairs.gx, pairs.gy, us, vs, alpha)
-    t1 = time.perf_counter()
-    x = p[:n]  # a view: the solvers update p in place
-    x[surface[:n]] = 0.0
-    if method == "cg":
-        iterations, residual = pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations)
-    else:
-        A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
-        iterations = (_solve_amg(A, b, x, rtol, max_iterations) if method == "amg"
-                      else _solve_direct(A, b, x))
-        bnorm = np.linalg.norm(b)
-        residual = float(np.linalg.norm(b - A @ x) / bnorm) if bnorm else 0.0
-    return SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)
+    def solve(self, n, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p):
+        """Pressure for rows 0..n-1 into p[:n]; free-surface rows get exactly 0."""
+        t0 = time.perf_counter()
+        indptr, indices, data, b = assemble(n, m, rho, rho0, dt, surface, pairs.ptr, pairs.nbr,
+                                            pairs.f, pairs.gx, pairs.gy, us, vs, alpha)
+        t1 = time.perf_counter()
+        x = p[:n]  # a view: the solvers update p in place
+        x[surface[:n]] = 0.0
+        if self.method == "cg":
+            iterations, residual = pcg_jacobi(indptr, indices, data, b, x, self.rtol, self.max_iterations)
+        else:
+            A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
+            if self.method == "amg":
+                iterations, residual = self.amg.solve(A, b, x, self.rtol, self.max_iterations)
+            else:
+                x[:] = spla.spsolve(A.tocsc(), b)
+                iterations = 1
+                residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
+        return SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)

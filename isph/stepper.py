@@ -17,7 +17,7 @@ from isph import operators
 from isph.kernels import KERNELS, kernel_value
 from isph.neighbours import Grid, find_pairs
 from isph.particles import DUMMY, FLUID
-from isph.pressure import solve_pressure
+from isph.pressure import PressureSolver
 
 
 class Unstable(RuntimeError):
@@ -95,9 +95,8 @@ def density_and_surface(s):
 def pressure_solve(s):
     """(11), then the dummies mirror their wall particles' pressure."""
     P, sc = s.particles, s.scene
-    s.ppe = solve_pressure(sc.numerics.solver, s.n_rows, P.m, P.rho, sc.water.density, s.dt,
-                           s.surface, s.pairs, s.us, s.vs, sc.numerics.density_weight, P.p,
-                           sc.numerics.tolerance, sc.numerics.max_iterations)
+    s.ppe = s.work["pressure_solver"].solve(s.n_rows, P.m, P.rho, sc.water.density, s.dt, s.surface,
+                                            s.pairs, s.us, s.vs, sc.numerics.density_weight, P.p)
     if s.ppe.residual > max(sc.numerics.tolerance, 1e-12) * 10 or not np.isfinite(s.ppe.residual):
         raise Unstable(f"step {s.step}, t = {s.t:.4f} s: pressure solve did not converge "
                        f"(residual {s.ppe.residual:.3g} after {s.ppe.iterations} iterations)")
@@ -198,5 +197,7 @@ def make_state(scene, particles):
     max_speed = scene.numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * scene.tank.height)
     work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
             "n_fluid": int(np.count_nonzero(P.kind == FLUID)),
-            "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed}
+            "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed,
+            "pressure_solver": PressureSolver(scene.numerics.solver, scene.numerics.tolerance,
+                                              scene.numerics.max_iterations)}
     return State(particles=P, scene=scene, h=h, kernel=kernel, grid=grid, work=work)

@@ -8,7 +8,7 @@ cells; drops above the water are not counted). η = y − level.
 
 import numpy as np
 
-from isph.jit import jit, pjit, prange
+from isph.jit import pjit, prange
 from isph.kernels import kernel_value
 
 

@@ -8,7 +8,7 @@ import scipy.sparse.linalg as spla
 from isph.neighbours import Grid, find_pairs
 from isph.operators import pressure_acceleration
 from isph.particles import lattice_mass
-from isph.pressure import assemble, solve_pressure
+from isph.pressure import PressureSolver, assemble
 
 DR, RHO0 = 0.01, 1000.0
 H = 1.3 * DR
@@ -57,7 +57,7 @@ def test_ppe_solvers_agree_with_sparse_direct(method):
     surface = y > 0.28  # top row: Dirichlet p = 0
     zeros = np.zeros(n)
     p = np.zeros(n)
-    report = solve_pressure(method, n, m, rho, RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p, 1e-8, 5000)
+    report = PressureSolver(method, 1e-8, 5000).solve(n, m, rho, RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p)
     indptr, indices, data, b = assemble(n, m, rho, RHO0, 1e-3, surface, pairs.ptr, pairs.nbr, pairs.f,
                                         pairs.gx, pairs.gy, zeros, zeros, 1.0)
     exact = spla.spsolve(sp.csr_matrix((data, indices, indptr), shape=(n, n)).tocsc(), b)
