@@ -83,8 +83,15 @@ class AMGSolver:
         self.builds = 0
 
     def _build(self, A):
-        ml = pyamg.smoothed_aggregation_solver(A, symmetry="hermitian", max_coarse=self.max_coarse)
-        self.levels = [_Level(lv.A.tocsr(), getattr(lv, "P", None)) for lv in ml.levels]
+        # pyamg starts its spectral-radius estimates from random vectors: seed them, so that two
+        # runs of a scene give identical bits, and leave the caller's random state as it was
+        saved = np.random.get_state()
+        np.random.seed(0)
+        try:
+            ml = pyamg.smoothed_aggregation_solver(A, symmetry="hermitian", max_coarse=self.max_coarse)
+            self.levels = [_Level(lv.A.tocsr(), getattr(lv, "P", None)) for lv in ml.levels]
+        finally:
+            np.random.set_state(saved)
         for lv in self.levels:
             if lv.P is not None:
                 lv.P = lv.P.tocsr()

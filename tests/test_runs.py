@@ -45,7 +45,7 @@ def test_hydrostatic_tank_keeps_its_particles_in_the_tank(still):
     assert float(last["time"]) == pytest.approx(1.0)
 
 
-@pytest.mark.xfail(strict=True, reason="measured 1783 Pa vs ρgd = 1960 Pa (-9 %) after 1 s (1954 Pa at "
+@pytest.mark.xfail(strict=True, reason="measured 1826 Pa vs ρgd = 1960 Pa (-7 %) after 1 s (1954 Pa at "
                    "0.5 s): the lattice breaks up from the side walls and the tank sloshes")
 def test_hydrostatic_bed_pressure_within_2_percent(still):
     sc = still.attrs["scene"]
@@ -53,7 +53,7 @@ def test_hydrostatic_bed_pressure_within_2_percent(still):
     assert bed_pressure(still, 1.0) == pytest.approx(expected, rel=0.02)
 
 
-@pytest.mark.xfail(strict=True, reason="measured max |u| = 0.24 m/s after 1 s, target 0.014 m/s")
+@pytest.mark.xfail(strict=True, reason="measured max |u| = 0.17 m/s after 1 s, target 0.014 m/s")
 def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
     sc = still.attrs["scene"]
     last = still.isel(time=-1)
@@ -97,3 +97,14 @@ def test_unstable_run_stops_loudly_and_keeps_its_file(tmp_path, scenes):
     with netCDF4.Dataset(out) as ds:
         assert ds.status == "failed" and "step" in ds.failure
         assert ds.dimensions["time"].size == 1  # the initial fields were written
+
+
+def test_two_runs_give_identical_data(tmp_path, scenes):
+    outs = [tmp_path / f"run{k}.nc" for k in (1, 2)]
+    for out in outs:
+        proc = run_cli(scenes / "solitary_rigid.toml", out, "numerics.dr=0.02", "numerics.t_end=0.05",
+                       "output.times=[0.05]")
+        assert proc.returncode == 0, proc.stderr
+    a, b = (open_result(o) for o in outs)
+    for name in ("x", "y", "u", "v", "p", "rho", "crest_height", "ppe_iterations"):
+        assert np.array_equal(a[name].values, b[name].values), name
