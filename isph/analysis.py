@@ -91,6 +91,34 @@ def bed_pressure(ds, t, margin=0.1):
     return float(np.mean(values))
 
 
+def time_averaged_pressure(ds, t, half_window=0.05, cell=None):
+    """Fig. 8: fluid pressure averaged over the output snapshots within t ± half_window and over
+    square cells (default 2 dr); returns cell centres X, Y, the mean pressure (NaN in cells no
+    fluid particle visited) and the hydrostatic ρ0 g (level − y)."""
+    sc = ds.attrs["scene"]
+    cell = cell or 2 * sc["numerics"]["dr"]
+    L, H = sc["tank"]["length"], sc["tank"]["height"]
+    nx, ny = int(np.ceil(L / cell)), int(np.ceil(H / cell))
+    total, count = np.zeros((ny, nx)), np.zeros((ny, nx))
+    fluid = ds["kind"].values == 0
+    times = ds["time"].values
+    chosen = np.flatnonzero(np.abs(times - t) <= half_window + 1e-9)
+    if chosen.size == 0:
+        raise ValueError(f"no output snapshot within {half_window} s of t = {t} s")
+    for k in chosen:
+        snap = ds.isel(time=int(k))
+        x, y, p = (snap[v].values[fluid] for v in ("x", "y", "p"))
+        i = np.clip((y / cell).astype(int), 0, ny - 1)
+        j = np.clip((x / cell).astype(int), 0, nx - 1)
+        np.add.at(total, (i, j), p)
+        np.add.at(count, (i, j), 1)
+    X, Y = np.meshgrid((np.arange(nx) + 0.5) * cell, (np.arange(ny) + 0.5) * cell)
+    with np.errstate(invalid="ignore"):
+        mean = total / count
+    w = sc["water"]
+    return X, Y, mean, w["density"] * w["gravity"] * (w["level"] - Y), times[chosen]
+
+
 def describe(path):
     """A few lines on one result file: scene, particles, steps, wall time, status, errors."""
     ds = open_result(path)

@@ -1,6 +1,7 @@
 """Benchmark: particle-steps per second and the time per step of each stage, over particle
 spacings, with the JIT compile time reported apart. Prints figures; asserts nothing."""
 
+import dataclasses
 import json
 import time
 
@@ -37,6 +38,11 @@ def main(args):
             scene = load_scene(args.scene, [f"numerics.dr={dr}", f"numerics.solver='{solver}'"])
             row = measure(scene, args.steps)
             rows.append(row)
+            if scene.porous:
+                bare = measure(dataclasses.replace(scene, porous=[]), args.steps)
+                row["without_porous_seconds_per_step"] = bare["seconds_per_step"]
+                print(f"    same particles without the porous physics: {1e3 * bare['seconds_per_step']:.2f} "
+                      f"ms/step; the porous physics costs {100 * (row['seconds_per_step'] / bare['seconds_per_step'] - 1):+.1f} %")
             stages = ", ".join(f"{k} {1e3 * v:.2f}" for k, v in row["stage_seconds_per_step"].items())
             print(f"dr={dr:<7g} solver={solver:<6} N={row['particles']:<6} "
                   f"{1e3 * row['seconds_per_step']:7.2f} ms/step  {row['particle_steps_per_second']:.3g} "

@@ -1,0 +1,10 @@
+format: jb-book
+root: intro
+chapters:
+  - file: model
+  - file: validation
+  - file: porous
+  - file: sensitivity
+  - file: cost
+  - file: stability
+  - file: reproduce

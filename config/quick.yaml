@@ -1,0 +1,22 @@
+# A small version of config.yaml for CI: every rule, every page, coarse particles.
+cases:
+  solitary_rigid: data/scenes/solitary_rigid.toml
+  solitary_porous: data/scenes/solitary_porous.toml
+  still_tank: data/scenes/still_tank.toml
+
+overrides: ["numerics.dr=0.02", "numerics.dt=0.002"]
+
+sweeps:
+  interface_width:
+    cases: [solitary_porous]
+    key: interface.width
+    values: [0.01, 0.02, 0.04]
+  interface_model:
+    cases: [solitary_porous]
+    key: interface.model
+    values: [averaged]
+  dr:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.dr
+    values: [0.04, 0.03, 0.02]
+    overrides: ["numerics.dt=0"]

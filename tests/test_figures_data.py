@@ -1,0 +1,83 @@
+"""The data behind each figure and table of the book, checked where the workflow left it
+(results/, from config/quick.yaml in CI): each page's variables exist with their units, the
+numbers are finite, and what the pages say of them holds."""
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from isph.analysis import open_result, profile, time_averaged_pressure
+
+ROOT = Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "results"
+pytestmark = pytest.mark.skipif(not (RESULTS / "tables" / "dr.csv").is_file(),
+                                reason="no workflow results: run `snakemake -c2 reproduce-all` first")
+
+
+def summary(name):
+    return json.loads((RESULTS / "summaries" / f"{name}.json").read_text())
+
+
+def table(name):
+    with open(RESULTS / "tables" / f"{name}.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def test_every_run_was_summarised_and_the_cases_completed():
+    """Sweep points may fail (that is data: the stability page lists them); the cases may not."""
+    runs = sorted(p.stem for p in (RESULTS / "runs").glob("*.nc"))
+    assert runs
+    for name in runs:
+        s = summary(name)
+        assert s["status"] in ("complete", "failed") and s["steps"] > 0
+        if "__" not in name:
+            assert s["status"] == "complete", (name, s["failure"])
+
+
+def test_rigid_figures_3_to_6():
+    ds = open_result(RESULTS / "runs" / "solitary_rigid.nc")
+    for name, units in [("x", "m"), ("y", "m"), ("crest_height", "m"), ("crest_x", "m"), ("sample_time", "s")]:
+        assert ds[name].attrs["units"] == units
+    for t in (0.1, 0.7, 1.2):
+        x, eta, t_out = profile(ds, t)
+        assert t_out == pytest.approx(t) and np.isfinite(eta).mean() > 0.9
+    v = summary("solitary_rigid")["rigid"]
+    assert abs(v["celerity_error_percent"]) < 2.0  # the validation page's bar
+    assert all(np.isfinite(r) for r in v["profile_rms_over_a"].values())
+
+
+def test_porous_figures_7_to_10():
+    ds = open_result(RESULTS / "runs" / "solitary_porous.nc")
+    for t in (0.1, 0.7):  # Fig. 8 averages five snapshots around each time
+        X, Y, p, hydro, used = time_averaged_pressure(ds, t)
+        assert used.size == 5
+        water = Y < ds.attrs["scene"]["water"]["level"] - 0.05
+        assert np.isfinite(p[water]).all()
+    assert profile(ds, 0.4)[2] == pytest.approx(0.4)  # Fig. 9's snapshot
+    v = summary("solitary_porous")["porous"]
+    assert np.all(np.diff(v["theory"]) < 0)  # (27) decays along the crest's path
+    assert np.isfinite(v["height"]).all() and np.isfinite(v["height_mre_percent"])
+    assert v["ratio"][-1] < 1.0  # the porous bed damps the wave more than the rigid one
+
+
+def test_interface_sweep_table():
+    rows = table("interface")
+    widths = {float(r["interface_width"]) for r in rows if r["interface_model"] == "paper"}
+    assert len(widths) >= 3
+    assert all(np.isfinite(float(r["error_percent"])) for r in rows if r["status"] == "complete")
+
+
+def test_dr_sweep_converges():
+    """Each bed's height error at the finest dr is below the error at the coarsest."""
+    rows = [r for r in table("dr") if r["status"] == "complete"]
+    for case in {r["case"] for r in rows}:
+        mine = sorted((float(r["dr"]), float(r["error_percent"])) for r in rows if r["case"] == case)
+        assert len(mine) >= 2 and mine[0][1] < mine[-1][1], (case, mine)
+
+
+def test_book_shows_the_numbers_of_the_data():
+    html = (ROOT / "book" / "_build" / "html" / "porous.html").read_text()
+    assert f"{summary('solitary_porous')['porous']['height_mre_percent']:.2f}" in html

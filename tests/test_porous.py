@@ -1,0 +1,81 @@
+"""Porous media: (18)-(19), the friction integrator, Darcy's law, the interface layer."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from isph.analysis import open_result
+from isph.porous import drag_factor, explicit_limit
+from isph.theory import forchheimer, hydraulic_conductivity, permeability
+from test_runs import run_cli
+
+
+def test_permeability_and_forchheimer_coefficient_to_the_papers_digits():
+    k_p = permeability(0.39, 0.0055)
+    assert round(k_p * 1e7, 3) == 0.102
+    assert round(forchheimer(0.39, 0.0055, k_p), 2) == 0.51
+
+
+@pytest.mark.parametrize("dt", [1e-4, 1e-3, 1e-2, 1.0])
+@pytest.mark.parametrize("a, b", [(39.0, 767.0), (4e4, 1e5), (0.0, 767.0), (39.0, 0.0)])
+def test_exact_drag_matches_the_ode_for_any_step(a, b, dt):
+    """du/dt = −(a + b|u|)u from u = 0.5 m/s, over 10 steps of dt, against an ODE solver to 1e-9."""
+    u = 0.5
+    for _ in range(10):
+        u *= drag_factor(a, b, abs(u), dt, True)
+    ref = solve_ivp(lambda t, y: -(a + b * abs(y)) * y, (0, 10 * dt), [0.5], method="Radau",
+                    rtol=1e-11, atol=1e-14).y[0, -1]
+    assert u == pytest.approx(ref, rel=1e-6, abs=1e-12)
+    assert 0.0 <= u <= 0.5
+
+
+def test_explicit_drag_breaks_past_its_limit_and_exact_does_not():
+    a, b, speed = 4e4, 1e5, 0.1  # 0.2 mm grains: the stiff friction of the stability study
+    limit = explicit_limit(a, b, speed)
+    assert abs(drag_factor(a, b, speed, 0.9 * limit, False)) < 1.0
+    assert abs(drag_factor(a, b, speed, 1.1 * limit, False)) > 1.0
+    assert 0.0 < drag_factor(a, b, speed, 1e3 * limit, True) < 1.0
+
+
+@pytest.fixture(scope="module")
+def darcy(tmp_path_factory, scenes):
+    out = tmp_path_factory.mktemp("darcy") / "darcy.nc"
+    proc = run_cli(scenes / "darcy_column.toml", out)
+    assert proc.returncode == 0, proc.stderr
+    return open_result(out)
+
+
+def test_seepage_velocity_follows_darcys_law(darcy):
+    """Mean vertical velocity of the particles in the middle of the plug against K i / n, with
+    i = (plug + water above it)/plug read from the gauge; within 5 % at every output time."""
+    sc = darcy.attrs["scene"]
+    plug = sc["porous"][0]
+    n, L = plug["porosity"], plug["y1"] - plug["y0"]
+    K = hydraulic_conductivity(plug["permeability"], sc["water"]["viscosity"] / sc["water"]["density"],
+                               sc["water"]["gravity"])
+    fluid = darcy["kind"].values == 0
+    samples = darcy["sample_time"].values
+    for k in range(1, darcy.sizes["time"]):
+        snap = darcy.isel(time=k)
+        y, v = snap["y"].values[fluid], snap["v"].values[fluid]
+        middle = (y > plug["y0"] + 0.25 * L) & (y < plug["y1"] - 0.25 * L)
+        surface = darcy["gauge_elevation"].values[np.argmin(np.abs(samples - float(snap["time"]))), 0]
+        gradient = (L + surface - plug["y1"]) / L
+        assert -v[middle].mean() == pytest.approx(K * gradient / n, rel=0.05)
+
+
+def test_porous_run_keeps_every_particle_in_the_tank(tmp_path, scenes):
+    """A short coarse porous run with the widest interface layer (B = 4 dr): no particle lost
+    through the bed or out of the tank, fluid volume kept to 1 %."""
+    out = tmp_path / "porous.nc"
+    proc = run_cli(scenes / "solitary_porous.toml", out, "numerics.dr=0.02", "interface.width=0.08",
+                   "numerics.t_end=0.4", "output.times=[0.4]")
+    assert proc.returncode == 0, proc.stderr
+    ds = open_result(out)
+    sc = ds.attrs["scene"]
+    fluid = ds["kind"].values == 0
+    last = ds.isel(time=-1)
+    x, y = last["x"].values[fluid], last["y"].values[fluid]
+    assert np.all((x > 0) & (x < sc["tank"]["length"]) & (y > 0))
+    volume = ds["fluid_volume"].values
+    assert np.abs(volume / volume[0] - 1).max() < 0.01

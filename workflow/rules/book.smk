@@ -1,0 +1,19 @@
+import glob
+
+
+rule book:
+    """The Jupyter Book, executed afresh from the results (a NaN or a missing file fails it)."""
+    input:
+        expand("results/summaries/{run}.json", run=RUNS),
+        expand("results/runs/{run}.nc", run=RUNS),
+        "results/tables/interface.csv",
+        "results/tables/dr.csv",
+        sorted(glob.glob("book/*.md")),
+        "book/_config.yml",
+        "book/_toc.yml",
+    output:
+        "book/_build/html/index.html",
+    log:
+        "results/logs/book.log",
+    shell:
+        "jupyter-book build book --all > {log} 2>&1 && ! grep -q 'Execution Failed' {log}"

@@ -1,0 +1,27 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: configuration of the isph workflow
+type: object
+additionalProperties: false
+required: [cases, sweeps]
+properties:
+  cases:
+    description: run name -> scene file
+    type: object
+    minProperties: 1
+    additionalProperties: {type: string, pattern: "\\.toml$"}
+  overrides:
+    description: section.key=value given to every run
+    type: array
+    items: {type: string, pattern: "^[a-z_]+\\.[a-z_]+=.+$"}
+    default: []
+  sweeps:
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [cases, key, values]
+      properties:
+        cases: {type: array, items: {type: string}, minItems: 1}
+        key: {type: string, pattern: "^[a-z_]+\\.[a-z_]+$"}
+        values: {type: array, minItems: 1}
+        overrides: {type: array, items: {type: string}}

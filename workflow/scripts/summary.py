@@ -1,0 +1,28 @@
+"""The numbers behind the figures and tables for one run, as JSON."""
+
+import json
+
+from isph.analysis import open_result, porous_validation, rigid_validation
+
+
+def summarise(path, rigid_path=None):
+    ds = open_result(path)
+    at, sc = ds.attrs, ds.attrs["scene"]
+    out = {"status": at["status"], "failure": at.get("failure"), "scene": sc,
+           "particles": int(at["n_particles"]), "steps": int(at.get("steps", 0)),
+           "wall_seconds": float(at.get("wall_seconds", 0.0)),
+           "particle_steps": int(at.get("particle_steps", 0)),
+           "courant_max": float(at.get("courant_max", 0.0)),
+           "courant_violations": int(at.get("courant_violations", 0)),
+           "wall_contacts": int(ds["wall_contacts"].values.sum())}
+    if at["status"] == "complete" and sc["initial"]["kind"] == "solitary":
+        out["rigid"] = rigid_validation(ds)
+        if sc["porous"]:
+            out["porous"] = porous_validation(ds, open_result(rigid_path) if rigid_path else None)
+    return out
+
+
+if __name__ == "__main__" or "snakemake" in globals():
+    rigid = snakemake.input.rigid if snakemake.input.rigid else None  # noqa: F821
+    with open(snakemake.output[0], "w") as f:  # noqa: F821
+        json.dump(summarise(snakemake.input.run, rigid), f, indent=1)  # noqa: F821
