@@ -5,9 +5,7 @@ import math
 import os
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
+from myst_nb import glue
 
 RESULTS = Path(os.environ.get("ISPH_RESULTS", Path(__file__).resolve().parent.parent / "results"))
 
@@ -29,3 +27,8 @@ def finite(value, what):
     if not math.isfinite(value):
         raise ValueError(f"{what} is {value}")
     return value
+
+
+def glue_number(name, value, what=None):
+    """Glue a finite number into the text (as a plain float, which the text formats)."""
+    glue(name, finite(value, what or name), display=False)

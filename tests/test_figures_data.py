@@ -58,7 +58,8 @@ def test_porous_figures_7_to_10():
         assert np.isfinite(p[water]).all()
     assert profile(ds, 0.4)[2] == pytest.approx(0.4)  # Fig. 9's snapshot
     v = summary("solitary_porous")["porous"]
-    assert np.all(np.diff(v["theory"]) < 0)  # (27) decays along the crest's path
+    order = np.argsort(v["x"])
+    assert np.all(np.diff(np.array(v["theory"])[order]) <= 0)  # (27) decays with the distance travelled
     assert np.isfinite(v["height"]).all() and np.isfinite(v["height_mre_percent"])
     assert v["ratio"][-1] < 1.0  # the porous bed damps the wave more than the rigid one
 

@@ -16,4 +16,4 @@ rule book:
     log:
         "results/logs/book.log",
     shell:
-        "jupyter-book build book --all > {log} 2>&1 && ! grep -q 'Execution Failed' {log}"
+        "jupyter-book build book --all -W > {log} 2>&1 || (tail -30 {log}; exit 1)"
