@@ -6,6 +6,7 @@ cases:                       # run name: scene file
   solitary_porous: data/scenes/solitary_porous.toml
   still_tank: data/scenes/still_tank.toml
   darcy_column: data/scenes/darcy_column.toml
+  dam_break_porous: data/scenes/dam_break_porous.toml
 
 overrides: []                # --set values given to every run
 
@@ -23,3 +24,35 @@ sweeps:
     key: numerics.dr
     values: [0.02, 0.015, 0.01, 0.0075, 0.005]
     overrides: ["numerics.dt=0"]
+  # The stability study (coarse particles, dr = 0.02 m: it is the stiffness, not the resolution,
+  # that is under test). Failures are results: the stability page lists them.
+  friction_exact:            # grains 5.5, 1, 0.5, 0.2 mm: k_p falls by orders of magnitude
+    cases: [solitary_porous]
+    key: porous.grain_diameter
+    values: [0.0055, 0.001, 0.0005, 0.0002]
+    overrides: ["numerics.dr=0.02", "numerics.drag=exact"]
+  friction_explicit:
+    cases: [solitary_porous]
+    key: porous.grain_diameter
+    values: [0.0055, 0.001, 0.0005, 0.0002]
+    overrides: ["numerics.dr=0.02", "numerics.drag=explicit"]
+  amplitude:                 # a/d = 0.1, 0.2, 0.3, 0.45, 0.6 (the solitary limit is about 0.78)
+    cases: [solitary_rigid, solitary_porous]
+    key: initial.amplitude
+    values: [0.02, 0.04, 0.06, 0.09, 0.12]
+    overrides: ["numerics.dr=0.02"]
+  courant:                   # C in Δt = C dr/u_max
+    cases: [solitary_rigid]
+    key: numerics.courant
+    values: [0.05, 0.1, 0.2, 0.4, 0.7, 1.0]
+    overrides: ["numerics.dr=0.02", "numerics.dt=0", "numerics.dt_max=0.05"]
+  porosity:
+    cases: [solitary_porous]
+    key: porous.porosity
+    values: [0.2, 0.39, 0.6, 0.9]
+    overrides: ["numerics.dr=0.02"]
+  long_run:                  # 10 s, with reflections from the end wall
+    cases: [solitary_rigid]
+    key: numerics.t_end
+    values: [10.0]
+    overrides: ["numerics.dr=0.02", "output.times=[1.0, 5.0, 10.0]", "output.interval=0.05"]

@@ -20,3 +20,13 @@ sweeps:
     key: numerics.dr
     values: [0.04, 0.03, 0.02]
     overrides: ["numerics.dt=0"]
+  friction_explicit:
+    cases: [solitary_porous]
+    key: porous.grain_diameter
+    values: [0.0002]
+    overrides: ["numerics.drag=explicit"]
+  courant:
+    cases: [solitary_rigid]
+    key: numerics.courant
+    values: [1.0]
+    overrides: ["numerics.dt=0", "numerics.dt_max=0.05"]

@@ -12,16 +12,8 @@ import numpy as np
 import pyamg
 import scipy.sparse as sp
 
-from isph.jit import jit, pjit, prange
-
-
-@pjit
-def _csr_matvec(indptr, indices, data, x, out):
-    for i in prange(indptr.size - 1):
-        s = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            s += data[k] * x[indices[k]]
-        out[i] = s
+from isph.jit import pjit, prange
+from isph.sparse import csr_matvec, dot
 
 
 @pjit
@@ -43,15 +35,6 @@ def _jacobi(indptr, indices, data, weight_over_diag, b, x, sweeps, start_from_ze
             x[i] += weight_over_diag[i] * r[i]
 
 
-@jit
-def _dot(a, b):
-    """a·b without BLAS (whose idle threads would compete with the Numba threads)."""
-    s = 0.0
-    for i in range(a.size):
-        s += a[i] * b[i]
-    return s
-
-
 class _Level:
     """One level: its operator, the Jacobi weights ω/D (ω = 4/(3 ρ(D⁻¹A))), and the prolongation
     to it from the next coarser level."""
@@ -69,7 +52,7 @@ class _Level:
 
 def _matvec(M, x):
     out = np.empty(M.shape[0])
-    _csr_matvec(M.indptr, M.indices, M.data, x, out)
+    csr_matvec(M.indptr, M.indices, M.data, x, out)
     return out
 
 
@@ -111,24 +94,24 @@ class AMGSolver:
         return x
 
     def _pcg(self, A, b, x, rtol, max_iterations):
-        bb = _dot(b, b)
+        bb = dot(b, b)
         if bb == 0.0:
             x[:] = 0.0
             return 0, 0.0
         r = b - _matvec(A, x)
         z = self._vcycle(r)
         d = z.copy()
-        rz = _dot(r, z)
-        rr = _dot(r, r)
+        rz = dot(r, z)
+        rr = dot(r, r)
         it = 0
         while rr > rtol * rtol * bb and it < max_iterations:
             q = _matvec(A, d)
-            alpha = rz / _dot(d, q)
+            alpha = rz / dot(d, q)
             x += alpha * d
             r -= alpha * q
             z = self._vcycle(r)
-            rz, rz_old = _dot(r, z), rz
-            rr = _dot(r, r)
+            rz, rz_old = dot(r, z), rz
+            rr = dot(r, r)
             d = z + (rz / rz_old) * d
             it += 1
         return it, float(np.sqrt(rr / bb))

@@ -17,6 +17,7 @@ import scipy.sparse.linalg as spla
 
 from isph.amg import AMGSolver
 from isph.jit import jit, pjit, prange
+from isph.sparse import csr_matvec
 
 
 @pjit
@@ -65,15 +66,6 @@ def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
     return indptr, indices, data, b
 
 
-@pjit
-def _matvec(indptr, indices, data, x, out):
-    for i in prange(indptr.size - 1):
-        s = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            s += data[k] * x[indices[k]]
-        out[i] = s
-
-
 @jit
 def pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations):
     """Conjugate gradients with a Jacobi preconditioner, warm-started from x (updated in place).
@@ -90,7 +82,7 @@ def pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations):
     r = np.empty(n)
     z = np.empty(n)
     q = np.empty(n)
-    _matvec(indptr, indices, data, x, r)
+    csr_matvec(indptr, indices, data, x, r)
     bb = 0.0
     rr = 0.0
     rz = 0.0
@@ -107,7 +99,7 @@ def pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations):
     it = 0
     limit = rtol * rtol * bb
     while rr > limit and it < max_iterations:
-        _matvec(indptr, indices, data, d, q)
+        csr_matvec(indptr, indices, data, d, q)
         dq = 0.0
         for i in range(n):
             dq += d[i] * q[i]

@@ -1,6 +1,7 @@
 """The time loop: build a scene, step it to t_end, sample diagnostics, write the NetCDF file."""
 
 import json
+import math
 import time
 import numpy as np
 
@@ -21,6 +22,12 @@ def time_step(scene, u_max):
     if n.dt:
         return n.dt
     return min(n.courant * n.dr / u_max, n.dt_max) if u_max > 0 else n.dt_max
+
+
+def _step_towards(remaining, dt):
+    """Δt that lands on the next output time in equal steps no longer than dt: a sliver of a
+    step would make the density source (ρ0 − ρ*)/(ρ* Δt²) of (11) explode."""
+    return remaining / max(1, math.ceil(remaining / dt - 1e-9))
 
 
 def _sample(writer, state):
@@ -57,10 +64,7 @@ def simulate(scene, path, progress=None):
         _sample(writer, state)
         next_sample = scene.output.interval
         while state.t < n.t_end * (1 - 1e-12):
-            u_max = _speed_max(state)
-            dt = time_step(scene, u_max)
-            targets = [n.t_end] + outputs[:1]
-            dt = min(dt, min(targets) - state.t)
+            dt = _step_towards(min([n.t_end] + outputs[:1]) - state.t, time_step(scene, _speed_max(state)))
             stepper.step(dt)
             courant = dt * _speed_max(state) / n.dr
             courant_max = max(courant_max, courant)

@@ -60,11 +60,7 @@ class Block:
 
 
 @dataclass(frozen=True)
-class PorousBlock:
-    x0: float = _spec("left edge (m)")
-    x1: float = _spec("right edge (m)")
-    y0: float = _spec("bottom edge (m)")
-    y1: float = _spec("top edge (m)")
+class PorousBlock(Block):
     porosity: float = _spec("porosity n", gt=0.0, lt=1.0)
     grain_diameter: float = _spec("grain diameter d (m) for (18)-(19); 0: give permeability", 0.0,
                                   ge=0.0, le=1.0)
@@ -186,17 +182,24 @@ def _build(cls, table, prefix):
 
 
 def _apply_override(raw, assignment):
-    """Apply one ``section.key=value`` (value in TOML syntax; bare words are strings)."""
+    """Apply one ``section.key=value`` (value in TOML syntax; bare words are strings); for a list
+    of blocks (``porous``, ``solids``, ``water_blocks``) the key is set in every block."""
     path, sep, text = assignment.partition("=")
     keys = path.strip().split(".")
-    if not sep or len(keys) != 2 or keys[0] not in SECTIONS:
+    if not sep or len(keys) != 2 or keys[0] not in {**SECTIONS, **BLOCK_LISTS}:
         raise SceneError(f"--set {assignment!r}: expected section.key=value with section one of "
-                         + ", ".join(SECTIONS))
+                         + ", ".join({**SECTIONS, **BLOCK_LISTS}))
     try:
         value = tomllib.loads(f"v = {text.strip()}")["v"]
     except tomllib.TOMLDecodeError:
         value = text.strip()
-    raw.setdefault(keys[0], {})[keys[1]] = value
+    if keys[0] in BLOCK_LISTS:  # e.g. porous.grain_diameter=0.001: every porous block
+        if not raw.get(keys[0]):
+            raise SceneError(f"--set {assignment!r}: the scene has no [[{keys[0]}]] blocks")
+        for block in raw[keys[0]]:
+            block[keys[1]] = value
+    else:
+        raw.setdefault(keys[0], {})[keys[1]] = value
 
 
 def parse_scene(raw, name="scene"):

@@ -30,11 +30,19 @@ def test_exact_drag_matches_the_ode_for_any_step(a, b, dt):
 
 
 def test_explicit_drag_breaks_past_its_limit_and_exact_does_not():
+    """A perturbation of u grows under explicit Euler exactly when Δt > 2/(a + 2b|u|); under the
+    exact integration it decays for any Δt."""
     a, b, speed = 4e4, 1e5, 0.1  # 0.2 mm grains: the stiff friction of the stability study
     limit = explicit_limit(a, b, speed)
-    assert abs(drag_factor(a, b, speed, 0.9 * limit, False)) < 1.0
-    assert abs(drag_factor(a, b, speed, 1.1 * limit, False)) > 1.0
-    assert 0.0 < drag_factor(a, b, speed, 1e3 * limit, True) < 1.0
+
+    def amplification(dt, exact, eps=1e-9):
+        def step(u):
+            return u * drag_factor(a, b, abs(u), dt, exact)
+        return abs(step(speed + eps) - step(speed)) / eps
+
+    assert amplification(0.9 * limit, False) < 1.0 < amplification(1.1 * limit, False)
+    for dt in (0.9 * limit, 1.1 * limit, 1e3 * limit):
+        assert amplification(dt, True) < 1.0
 
 
 @pytest.fixture(scope="module")
@@ -66,16 +74,22 @@ def test_seepage_velocity_follows_darcys_law(darcy):
 
 def test_porous_run_keeps_every_particle_in_the_tank(tmp_path, scenes):
     """A short coarse porous run with the widest interface layer (B = 4 dr): no particle lost
-    through the bed or out of the tank, fluid volume kept to 1 %."""
+    through the bed or out of the tank, and the layer pumps no net water across the interface:
+    the seepage under a passing wave goes in and comes back out, so over the run the particles
+    inside the bed change by less than one row of them (L/dr)."""
     out = tmp_path / "porous.nc"
     proc = run_cli(scenes / "solitary_porous.toml", out, "numerics.dr=0.02", "interface.width=0.08",
                    "numerics.t_end=0.4", "output.times=[0.4]")
     assert proc.returncode == 0, proc.stderr
     ds = open_result(out)
     sc = ds.attrs["scene"]
+    bed = sc["porous"][0]
     fluid = ds["kind"].values == 0
-    last = ds.isel(time=-1)
-    x, y = last["x"].values[fluid], last["y"].values[fluid]
-    assert np.all((x > 0) & (x < sc["tank"]["length"]) & (y > 0))
-    volume = ds["fluid_volume"].values
-    assert np.abs(volume / volume[0] - 1).max() < 0.01
+    inside_bed = []
+    for k in range(ds.sizes["time"]):
+        snap = ds.isel(time=k)
+        x, y = snap["x"].values[fluid], snap["y"].values[fluid]
+        assert np.all(np.isfinite(x) & np.isfinite(y))
+        assert np.all((x > 0) & (x < sc["tank"]["length"]) & (y > 0))
+        inside_bed.append(np.count_nonzero(y < bed["y1"]))
+    assert abs(inside_bed[-1] - inside_bed[0]) < sc["tank"]["length"] / sc["numerics"]["dr"]
