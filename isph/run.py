@@ -3,6 +3,7 @@
 import json
 import math
 import time
+
 import numpy as np
 
 from isph.build import build
@@ -56,7 +57,6 @@ def simulate(scene, path, progress=None):
     n = scene.numerics
     writer = Writer(path, scene, state.particles, scene.output.gauges)
     outputs = list(scene.output.times)
-    next_sample = 0.0
     courant_max, violations = 0.0, 0
     t_start = time.perf_counter()
     try:
