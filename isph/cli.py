@@ -79,7 +79,7 @@ def main(argv=None):
     bench.add_argument("--scene", default=str(Path(__file__).parent.parent / "data/scenes/solitary_rigid.toml"))
     bench.add_argument("--dr", type=float, nargs="+", default=[0.02, 0.01, 0.005])
     bench.add_argument("--steps", type=int, default=100)
-    bench.add_argument("--solver", nargs="+", default=["cg"])
+    bench.add_argument("--solver", nargs="+", default=["amg"], choices=["amg", "cg", "direct"])
     bench.add_argument("--json", help="also write the figures to this JSON file")
     bench.set_defaults(func=cmd_bench)
     args = parser.parse_args(argv)
