@@ -10,7 +10,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def dry_run(*args):
-    return subprocess.run(["snakemake", "reproduce-all", "-n", *args], cwd=ROOT,
+    return subprocess.run(["snakemake", "reproduce-all", "-n", "--forceall", *args], cwd=ROOT,
                           capture_output=True, text=True, timeout=300)
 
 
