@@ -4,7 +4,7 @@ stages chosen by the scene.
 Read top to bottom, a rigid-bed step is:
   neighbours at r_t → predictor (6), (8) → drift (7) → neighbours at r* → density (5) and free
   surface (20) → pressure solve (11) → corrector (10), (12), (13) → health check.
-Other physics (porous friction, interface layers, particle shifting) are further stages put into
+Other physics (porous friction, the interface layers) are further stages put into
 the list by the builder; the stages here never test for them.
 """
 
