@@ -42,8 +42,8 @@ class _Level:
     def __init__(self, A, P=None):
         self.omega = 4.0 / (3.0 * pyamg.util.linalg.approximate_spectral_radius(sp.diags(1.0 / A.diagonal()) @ A))
         self.set_operator(A)
-        self.P = P
-        self.R = None if P is None else P.T.tocsr()
+        self.P = None if P is None else P.tocsr()
+        self.R = None if P is None else self.P.T.tocsr()
 
     def set_operator(self, A):
         self.A = A
@@ -75,10 +75,6 @@ class AMGSolver:
             self.levels = [_Level(lv.A.tocsr(), getattr(lv, "P", None)) for lv in ml.levels]
         finally:
             np.random.set_state(saved)
-        for lv in self.levels:
-            if lv.P is not None:
-                lv.P = lv.P.tocsr()
-                lv.R = lv.P.T.tocsr()
         self.coarse_inverse = sp.csr_matrix(np.linalg.inv(self.levels[-1].A.toarray()))
         self.builds += 1
 
