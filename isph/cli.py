@@ -26,6 +26,19 @@ def _progress_bar(t_end):
     return bar, update
 
 
+def _status(path):
+    """The ``status`` attribute of an existing result file, or None."""
+    import netCDF4
+
+    if not path.is_file():
+        return None
+    try:
+        with netCDF4.Dataset(path) as ds:
+            return getattr(ds, "status", None)
+    except OSError:
+        return None
+
+
 def cmd_run(args):
     from isph.run import simulate
     from isph.stepper import Unstable
@@ -34,9 +47,15 @@ def cmd_run(args):
     out = Path(args.output)
     if out.is_dir():
         raise SceneError(f"-o {out}: is a directory; give a file name")
+    if args.resume and _status(out) == "complete":
+        print(f"{out}: already complete; nothing to resume")
+        return 0
+    if args.checkpoint_every < 0:
+        raise SceneError(f"--checkpoint-every {args.checkpoint_every}: must be ≥ 0 seconds")
     bar, update = _progress_bar(scene.numerics.t_end)
     try:
-        summary = simulate(scene, out, progress=update)
+        summary = simulate(scene, out, progress=update, resume=args.resume,
+                           checkpoint_every=args.checkpoint_every)
     except Unstable as err:
         bar.close()
         print(f"unstable: {err} (kept in {out}, marked failed)", file=sys.stderr)
@@ -71,6 +90,10 @@ def main(argv=None):
     run.add_argument("-o", "--output", required=True, help="NetCDF file to write")
     run.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
                      help="override a scene value (repeatable), e.g. numerics.dr=0.005")
+    run.add_argument("--resume", action="store_true",
+                     help="carry on a killed run from its checkpoint (<output>.checkpoint)")
+    run.add_argument("--checkpoint-every", type=float, default=60.0, metavar="SECONDS",
+                     help="wall seconds between checkpoints, taken at samples (0: every sample; default 60)")
     run.set_defaults(func=cmd_run)
     info = sub.add_parser("info", help="summarise NetCDF results")
     info.add_argument("files", nargs="+")

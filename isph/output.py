@@ -18,6 +18,7 @@ import netCDF4
 import numpy as np
 
 import isph
+from isph.scene import SceneError
 
 FIELDS = {  # name: (units, long_name, dtype)
     "x": ("m", "horizontal position", "f8"),
@@ -108,6 +109,28 @@ class Writer:
         self._var("gauge_elevation", "f8", ("sample", "gauge"), "m",
                   "free-surface elevation above the still-water level at the gauge")
         self._steps = []
+        self.n = {"time": 0, "step": 0, "sample": 0}
+
+    @classmethod
+    def reopen(cls, path, counts):
+        """The writer of a killed run, at the record counts of its checkpoint: records written
+        after the checkpoint are written again, with the same values."""
+        self = cls.__new__(cls)
+        self.path = Path(path)
+        try:
+            self.ds = netCDF4.Dataset(self.path, "a")
+        except OSError as err:
+            raise SceneError(f"--resume: cannot open {path} ({err})") from None
+        now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+        self.ds.setncatts({"status": "running", "history": f"{self.ds.history}\n{now} {' '.join(sys.argv)}"})
+        self._steps = []
+        self.n = dict(counts)
+        return self
+
+    def counts(self):
+        """Records written so far along each growing dimension (all flushed)."""
+        self.flush()
+        return dict(self.n)
 
     def _var(self, name, dtype, dims, units, long_name, zlib=False, chunksizes=None, **attrs):
         var = self.ds.createVariable(name, dtype, dims, zlib=zlib, chunksizes=chunksizes)
@@ -115,7 +138,8 @@ class Writer:
         return var
 
     def fields(self, t, particles, surface):
-        k = self.ds.dimensions["time"].size
+        k = self.n["time"]
+        self.n["time"] += 1
         self.ds["time"][k] = t
         for name in ("x", "y", "u", "v", "p", "rho"):
             self.ds[name][:, k] = getattr(particles, name)
@@ -126,7 +150,8 @@ class Writer:
         self._steps.append(values)
 
     def sample(self, gauge_elevation, **values):
-        k = self.ds.dimensions["sample"].size
+        k = self.n["sample"]
+        self.n["sample"] += 1
         for name, value in values.items():
             self.ds[name][k] = value
         self.ds["gauge_elevation"][k, :] = gauge_elevation
@@ -134,9 +159,10 @@ class Writer:
 
     def flush(self):
         if self._steps:
-            k = self.ds.dimensions["step"].size
+            k = self.n["step"]
             for name in STEP_SERIES:
                 self.ds[name][k:k + len(self._steps)] = np.array([s[name] for s in self._steps])
+            self.n["step"] += len(self._steps)
             self._steps = []
         self.ds.sync()
 

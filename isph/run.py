@@ -1,13 +1,18 @@
-"""The time loop: build a scene, step it to t_end, sample diagnostics, write the NetCDF file."""
+"""The time loop: build a scene, step it to t_end, sample diagnostics, write the NetCDF file, and
+checkpoint it so that a killed run can be resumed."""
 
 import json
 import math
+import sys
 import time
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from isph import checkpoint
 from isph.build import build
 from isph.output import Writer
+from isph.scene import SceneError
 from isph.stepper import Unstable
 from isph.surface import crest, surface_height
 
@@ -31,6 +36,24 @@ def _step_towards(remaining, dt):
     return remaining / max(1, math.ceil(remaining / dt - 1e-9))
 
 
+@dataclass
+class Loop:
+    """Everything the time loop carries from one step to the next: a checkpoint is this object."""
+
+    scene_json: str
+    stepper: object
+    outputs: list  # field output times still to come
+    next_sample: float
+    counts: dict = field(default_factory=dict)  # records in the file (Writer.counts)
+    courant_max: float = 0.0
+    violations: int = 0
+    wall_before: float = 0.0  # wall seconds spent by the processes before this one
+
+    @property
+    def state(self):
+        return self.stepper.state
+
+
 def _sample(writer, state):
     sc, P, nf = state.scene, state.particles, state.n_fluid
     x, y = P.x[:nf], P.y[:nf]
@@ -47,52 +70,77 @@ def _surface_flags(state):
     return state.surface if state.surface is not None else np.zeros(state.particles.n, bool)
 
 
-def simulate(scene, path, progress=None):
+def _start(scene, path):
+    state, stepper = build(scene)
+    writer = Writer(path, scene, state.particles, scene.output.gauges)
+    writer.fields(0.0, state.particles, _surface_flags(state))
+    _sample(writer, state)
+    return Loop(scene.to_json(), stepper, list(scene.output.times), scene.output.interval), writer
+
+
+def _resume(scene, path):
+    """The loop and writer of the killed run at ``path``, or None when it left no checkpoint."""
+    loop = checkpoint.load(path)
+    if loop is None:
+        return None
+    if loop.scene_json != scene.to_json():
+        raise SceneError(f"--resume: the scene (with its --set values) differs from the one {path} was started with")
+    return loop, Writer.reopen(path, loop.counts)
+
+
+def simulate(scene, path, progress=None, resume=False, checkpoint_every=60.0):
     """Run ``scene`` and write ``path``; returns the summary attributes written at the end.
 
-    ``progress(t, dt, steps_per_second)`` is called after each step when given. A run that goes
-    unstable is closed with status "failed" and the reason, then `Unstable` is raised again.
+    ``progress(t, dt, steps_per_second)`` is called after each step when given. The loop is
+    checkpointed at the first sample after each ``checkpoint_every`` wall seconds (0: at every
+    sample); with ``resume`` the run carries on from the checkpoint of a killed run at ``path``
+    and ends with the same data as an unbroken run. A run that goes unstable is closed with
+    status "failed" and the reason, then `Unstable` is raised again.
     """
-    state, stepper = build(scene)
-    n = scene.numerics
-    writer = Writer(path, scene, state.particles, scene.output.gauges)
-    outputs = list(scene.output.times)
-    courant_max, violations = 0.0, 0
-    t_start = time.perf_counter()
+    resumed = _resume(scene, path) if resume else None
+    if resume and resumed is None:
+        print(f"{path}: no checkpoint to resume from; starting at t = 0", file=sys.stderr)
+    loop, writer = resumed or _start(scene, path)
+    state, stepper, n = loop.state, loop.stepper, scene.numerics
+    t_start = last_checkpoint = time.perf_counter()
+    wall = loop.wall_before
     try:
-        writer.fields(0.0, state.particles, _surface_flags(state))
-        _sample(writer, state)
-        next_sample = scene.output.interval
         while state.t < n.t_end * (1 - 1e-12):
-            dt = _step_towards(min([n.t_end] + outputs[:1]) - state.t, time_step(scene, _speed_max(state)))
+            dt = _step_towards(min([n.t_end] + loop.outputs[:1]) - state.t, time_step(scene, _speed_max(state)))
             stepper.step(dt)
             courant = dt * _speed_max(state) / n.dr
-            courant_max = max(courant_max, courant)
-            violations += courant > n.courant
-            wall = time.perf_counter() - t_start
+            loop.courant_max = max(loop.courant_max, courant)
+            loop.violations += courant > n.courant
+            wall = loop.wall_before + time.perf_counter() - t_start
             writer.step(step_time=state.t, dt=dt, courant=courant, ppe_iterations=state.ppe.iterations,
                         ppe_residual=state.ppe.residual, wall_time=wall,
                         wall_contacts=state.work["wall_contacts"])
-            if state.t >= next_sample * (1 - 1e-9):
-                _sample(writer, state)
-                next_sample += scene.output.interval
-            if outputs and state.t >= outputs[0] * (1 - 1e-12):
+            if loop.outputs and state.t >= loop.outputs[0] * (1 - 1e-12):
                 writer.fields(state.t, state.particles, _surface_flags(state))
-                outputs.pop(0)
+                loop.outputs.pop(0)
+            if state.t >= loop.next_sample * (1 - 1e-9):
+                _sample(writer, state)
+                loop.next_sample += scene.output.interval
+                if time.perf_counter() - last_checkpoint >= checkpoint_every:
+                    loop.counts, loop.wall_before = writer.counts(), wall
+                    checkpoint.save(path, loop)
+                    t_start = last_checkpoint = time.perf_counter()
             if progress:
                 progress(state.t, dt, state.step / max(wall, 1e-9))
     except Unstable as err:
-        writer.close("failed", failure=str(err), **_summary(state, stepper, t_start, courant_max, violations))
+        writer.close("failed", failure=str(err), **_summary(loop, wall))
+        checkpoint.remove(path)
         raise
-    summary = _summary(state, stepper, t_start, courant_max, violations)
+    summary = _summary(loop, wall)
     writer.close("complete", **summary)
+    checkpoint.remove(path)
     return summary
 
 
-def _summary(state, stepper, t_start, courant_max, violations):
-    wall = time.perf_counter() - t_start
+def _summary(loop, wall):
+    state, stepper = loop.state, loop.stepper
     return {"steps": state.step, "wall_seconds": wall, "particle_steps": state.step * state.particles.n,
             "particle_steps_per_second": state.step * state.particles.n / max(wall, 1e-9),
-            "courant_max": courant_max, "courant_violations": int(violations),
+            "courant_max": loop.courant_max, "courant_violations": int(loop.violations),
             "stage_seconds": json.dumps({k: round(v, 4) for k, v in stepper.seconds.items()}),
             "t_reached": state.t}

@@ -4,6 +4,7 @@ file's layout, and a run that goes unstable."""
 import json
 import subprocess
 import sys
+import time
 
 import netCDF4
 import numpy as np
@@ -108,3 +109,54 @@ def test_two_runs_give_identical_data(tmp_path, scenes):
     a, b = (open_result(o) for o in outs)
     for name in ("x", "y", "u", "v", "p", "rho", "crest_height", "ppe_iterations"):
         assert np.array_equal(a[name].values, b[name].values), name
+
+
+def test_killed_run_resumes_to_the_same_data(tmp_path, scenes):
+    """SIGKILL a run after its second checkpoint; `--resume` must end with the unbroken run's data,
+    bit for bit (the checkpoint holds the whole loop: particles, warm start, AMG hierarchy)."""
+    sets = ["numerics.dr=0.02", "numerics.t_end=0.4", "output.times=[0.2, 0.4]", "output.interval=0.05"]
+    whole, killed = tmp_path / "whole.nc", tmp_path / "killed.nc"
+    assert run_cli(scenes / "solitary_rigid.toml", whole, *sets).returncode == 0
+    args = [sys.executable, "-m", "isph.cli", "run", str(scenes / "solitary_rigid.toml"), "-o", str(killed),
+            "--checkpoint-every", "0"] + [a for s in sets for a in ("--set", s)]
+    ckpt = killed.with_name(killed.name + ".checkpoint")
+    proc = subprocess.Popen(args, stderr=subprocess.PIPE)
+    seen = set()
+    while len(seen) < 2 and proc.poll() is None:
+        if ckpt.is_file():
+            seen.add(ckpt.stat().st_mtime_ns)
+        time.sleep(0.005)
+    proc.kill()
+    proc.wait()
+    assert len(seen) == 2, "the run ended before it was killed"
+    with netCDF4.Dataset(killed) as ds:
+        assert ds.status == "running" and ds.dimensions["time"].size < 3  # does not look complete
+    resumed = subprocess.run(args + ["--resume"], capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr
+    assert not ckpt.exists()
+    a, b = open_result(whole), open_result(killed)
+    assert b.attrs["status"] == "complete" and "--resume" in b.attrs["history"]
+    for name in a.variables:
+        if name != "wall_time":
+            assert np.array_equal(a[name].values, b[name].values), name
+    again = subprocess.run(args + ["--resume"], capture_output=True, text=True)
+    assert again.returncode == 0 and "already complete" in again.stdout
+
+
+def test_resume_refuses_a_different_scene(tmp_path, scenes):
+    out = tmp_path / "r.nc"
+    sets = ["numerics.dr=0.02", "numerics.t_end=0.02", "output.times=[0.02]", "output.interval=0.01"]
+    args = [sys.executable, "-m", "isph.cli", "run", str(scenes / "solitary_rigid.toml"), "-o", str(out)]
+    proc = subprocess.run(args + [a for s in sets for a in ("--set", s)], capture_output=True, text=True)
+    assert proc.returncode == 0
+    # a run killed before it ends leaves its checkpoint; fake one from a second run's scene
+    from isph import checkpoint
+    from isph.run import Loop
+    from isph.scene import load_scene
+    other = load_scene(scenes / "solitary_rigid.toml", sets[:1])
+    checkpoint.save(out, Loop(other.to_json(), None, [], 0.0))
+    with netCDF4.Dataset(out, "a") as ds:
+        ds.status = "running"
+    proc = subprocess.run(args + ["--resume"] + [a for s in sets for a in ("--set", s)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and "differs" in proc.stderr and proc.stderr.count("\n") == 1

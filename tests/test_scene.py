@@ -29,10 +29,23 @@ BAD = [  # (override, words the message must contain)
 ]
 
 
-@pytest.mark.parametrize("override, words", BAD)
-def test_bad_value_is_rejected_with_the_key_named(scenes, override, words):
+BAD_POROUS = [  # the same, on the porous scene
+    ("porous.porosity=0", "porous[0].porosity"),
+    ("porous.porosity=1.0", "porous[0].porosity"),
+    ("porous.porosity=1.2", "porous[0].porosity"),
+    ("porous.y1=0.45", "porous[0].y1"),  # a porous layer above the water
+    ("porous.grain_diameter=-0.001", "porous[0].grain_diameter"),
+    ("interface.width=-0.01", "interface.width"),
+    ("interface.model='gui'", "interface.model"),
+    ("numerics.drag='implicit-ish'", "numerics.drag"),
+]
+
+
+@pytest.mark.parametrize("scene, override, words", [("solitary_rigid.toml", *b) for b in BAD]
+                         + [("solitary_porous.toml", *b) for b in BAD_POROUS])
+def test_bad_value_is_rejected_with_the_key_named(scenes, scene, override, words):
     with pytest.raises(SceneError) as err:
-        load_scene(scenes / "solitary_rigid.toml", [override])
+        load_scene(scenes / scene, [override])
     message = str(err.value)
     assert words in message and "\n" not in message
 
@@ -51,11 +64,20 @@ def test_overrides_and_defaults_resolve(scenes):
     assert s.numerics.dr == 0.02 and s.numerics.kernel == "cubic" and s.wave_depth == 0.2
 
 
-@pytest.mark.parametrize("override", ["numerics.dr=0", "initial.amplitude=0.2", "numerics.bogus=1"])
+@pytest.mark.parametrize("override", ["numerics.dr=0", "initial.amplitude=0.2", "numerics.bogus=1",
+                                      "numerics.dt=0.05", "numerics.t_end=-1"])
 def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, override):
     out = tmp_path / "x.nc"
     proc = subprocess.run([sys.executable, "-m", "isph.cli", "run", str(scenes / "solitary_rigid.toml"),
                            "-o", str(out), "--set", override], capture_output=True, text=True)
     assert proc.returncode == 2
     assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
+    assert not out.exists()
+
+
+def test_cli_missing_scene_file_exits_2_and_writes_nothing(tmp_path):
+    out = tmp_path / "x.nc"
+    proc = subprocess.run([sys.executable, "-m", "isph.cli", "run", str(tmp_path / "nope.toml"), "-o", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and "no such scene file" in proc.stderr and proc.stderr.count("\n") == 1
     assert not out.exists()
