@@ -15,4 +15,5 @@ rule reproduce_all:
         expand("results/runs/{run}.nc", run=RUNS),
         "results/tables/interface.csv",
         "results/tables/dr.csv",
+        "results/tables/tolerance.csv",
         "book/_build/html/index.html",

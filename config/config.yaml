@@ -24,6 +24,10 @@ sweeps:
     key: numerics.dr
     values: [0.02, 0.015, 0.01, 0.0075, 0.005]
     overrides: ["numerics.dt=0"]
+  tolerance:                 # relative residual of the pressure solve: what accuracy it buys
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.tolerance
+    values: [1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7]
   # The stability study (coarse particles, dr = 0.02 m: it is the stiffness, not the resolution,
   # that is under test). Failures are results: the stability page lists them.
   friction_exact:            # grains 5.5, 1, 0.5, 0.2 mm: k_p falls by orders of magnitude
@@ -56,3 +60,19 @@ sweeps:
     key: numerics.t_end
     values: [10.0]
     overrides: ["numerics.dr=0.02", "output.times=[1.0, 5.0, 10.0]", "output.interval=0.05"]
+  # Remedies: each default against its alternative, both beds (dr = 0.02 m)
+  ppe_source:                # α of the PPE source; 1 is the paper's (11), 0 the divergence source
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.density_weight
+    values: [0.0, 0.1, 1.0]
+    overrides: ["numerics.dr=0.02"]
+  kernel:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.kernel
+    values: [cubic, wendland]
+    overrides: ["numerics.dr=0.02"]
+  wall_contact:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.wall_contact
+    values: ["true", "false"]
+    overrides: ["numerics.dr=0.02"]

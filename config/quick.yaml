@@ -20,6 +20,10 @@ sweeps:
     key: numerics.dr
     values: [0.04, 0.03, 0.02]
     overrides: ["numerics.dt=0"]
+  tolerance:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.tolerance
+    values: [1.0e-4, 1.0e-6]
   friction_explicit:
     cases: [solitary_porous]
     key: porous.grain_diameter
@@ -30,3 +34,15 @@ sweeps:
     key: numerics.courant
     values: [1.0]
     overrides: ["numerics.dt=0", "numerics.dt_max=0.05"]
+  ppe_source:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.density_weight
+    values: [0.1, 1.0]
+  kernel:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.kernel
+    values: [cubic, wendland]
+  wall_contact:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.wall_contact
+    values: ["true", "false"]

@@ -73,6 +73,8 @@ def _pairs(x, y, h, kernel, nx, ny, start, order, cell):
     n = x.size
     reach2 = 4.0 * h * h
     eta2 = (0.1 * h) ** 2
+    xs = x[order]  # coordinates in cell order: the inner loops read memory in sequence
+    ys = y[order]
     count = np.zeros(n + 1, np.int64)
     for i in prange(n):
         cx, cy = cell[i] % nx, cell[i] // nx
@@ -81,8 +83,7 @@ def _pairs(x, y, h, kernel, nx, ny, start, order, cell):
             for bx in range(max(cx - 1, 0), min(cx + 2, nx)):
                 c = by * nx + bx
                 for s in range(start[c], start[c + 1]):
-                    j = order[s]
-                    if j != i and (x[i] - x[j]) ** 2 + (y[i] - y[j]) ** 2 < reach2:
+                    if (x[i] - xs[s]) ** 2 + (y[i] - ys[s]) ** 2 < reach2 and order[s] != i:
                         k += 1
         count[i + 1] = k
     ptr = np.cumsum(count)
@@ -99,11 +100,11 @@ def _pairs(x, y, h, kernel, nx, ny, start, order, cell):
             for bx in range(max(cx - 1, 0), min(cx + 2, nx)):
                 c = by * nx + bx
                 for s in range(start[c], start[c + 1]):
-                    j = order[s]
-                    dx = x[i] - x[j]
-                    dy = y[i] - y[j]
+                    dx = x[i] - xs[s]
+                    dy = y[i] - ys[s]
                     r2 = dx * dx + dy * dy
-                    if j != i and r2 < reach2:
+                    if r2 < reach2 and order[s] != i:
+                        j = order[s]
                         r = np.sqrt(r2)
                         dwdr = kernel_derivative(kernel, r, h)
                         nbr[k] = j

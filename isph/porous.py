@@ -154,6 +154,5 @@ def averaged_interface_pressure(s):
 def porous_work(scene):
     """The arrays and constants the porous stages share, for State.work."""
     nu = scene.water.viscosity / scene.water.density
-    i, dr = scene.interface, scene.numerics.dr
     return {"friction": [friction_coefficients(b, nu) for b in scene.porous],
-            "interface_width": i.width or dr, "search_width": i.search_width or 0.5 * dr}
+            "interface_width": scene.interface.width, "search_width": scene.interface.search_width}

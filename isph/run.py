@@ -58,7 +58,7 @@ def _sample(writer, state):
     sc, P, nf = state.scene, state.particles, state.n_fluid
     x, y = P.x[:nf], P.y[:nf]
     dr, level = sc.numerics.dr, sc.water.level
-    height, position = (crest(x, y, dr, state.h, state.kernel, level) if sc.output.crest
+    height, position = (crest(x, y, dr, state.h, state.kernel, level, sc.wave_depth) if sc.output.crest
                         else (np.nan, np.nan))
     gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel) - level
     volume = float(np.sum(P.m[:nf] / P.rho[:nf]))

@@ -89,6 +89,7 @@ class Numerics:
     beta: float = _spec("free-surface threshold β in (20)", 0.98, gt=0.0, lt=1.0)
     density_weight: float = _spec("α: PPE source α(ρ0 − ρ*)/(ρ*Δt²) + (1 − α)∇·u*/Δt; 1 is (11)", 0.1,
                                   ge=0.0, le=1.0)
+    wall_contact: bool = _spec("hold fluid particles dr/4 inside the tank walls (the wall_contact stage)", True)
     drag: str = _spec("integration of the porous friction over a step", "exact",
                       choices=("exact", "explicit"))
     solver: str = _spec("pressure solver", "amg", choices=("amg", "cg", "direct"))
@@ -219,7 +220,15 @@ def parse_scene(raw, name="scene"):
         parts[key] = [_build(cls, b, f"{key}[{k}]") for k, b in enumerate(blocks)]
     scene = Scene(name=name, **parts)
     check_scene(scene)
-    return scene
+    return _resolve_defaults(scene)
+
+
+def _resolve_defaults(s):
+    """Replace the defaults that scale with dr ("0 means dr") by their values, so that the scene
+    stored in the output says what was used."""
+    i, dr = s.interface, s.numerics.dr
+    return dataclasses.replace(s, interface=dataclasses.replace(
+        i, width=i.width or dr, search_width=i.search_width or 0.5 * dr))
 
 
 def check_scene(s):

@@ -197,7 +197,7 @@ def make_state(scene, particles):
     max_speed = scene.numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * scene.tank.height)
     work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
             "n_fluid": int(np.count_nonzero(P.kind == FLUID)),
-            "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed,
+            "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed, "wall_contacts": 0,
             "pressure_solver": PressureSolver(scene.numerics.solver, scene.numerics.tolerance,
                                               scene.numerics.max_iterations)}
     return State(particles=P, scene=scene, h=h, kernel=kernel, grid=grid, work=work)

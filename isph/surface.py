@@ -7,15 +7,28 @@ cells; drops above the water are not counted). η = y − level.
 """
 
 import numpy as np
+from scipy.optimize import least_squares
 
-from isph.jit import pjit, prange
+from isph.jit import jit, pjit, prange
 from isph.kernels import kernel_value
+
+
+@jit
+def _fraction(xq, y, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume):
+    """c(y) at the station xq from the particles lo..hi-1 (sorted by x)."""
+    c = 0.0
+    for j in range(lo, hi):
+        r = np.sqrt((xq - x_sorted[j]) ** 2 + (y - ys_sorted_by_x[j]) ** 2)
+        c += volume * kernel_value(kernel, r, h)
+    return c
 
 
 @pjit
 def _elevations(ys_sorted_by_x, x_sorted, stations, h, kernel, volume):
+    """Up from inside the water in steps of h/2 until c < 1/2, then in steps of h/8 inside the
+    last step, and linearly between the last two values."""
     out = np.full(stations.size, np.nan)
-    dy = h / 8.0
+    step = h / 2.0
     for q in prange(stations.size):
         xq = stations[q]
         lo = np.searchsorted(x_sorted, xq - 2.0 * h)
@@ -30,15 +43,19 @@ def _elevations(ys_sorted_by_x, x_sorted, stations, h, kernel, volume):
         y = bottom + h
         c_prev = 1.0
         while y < top + 2.0 * h:
-            c = 0.0
-            for j in range(lo, hi):
-                r = np.sqrt((xq - x_sorted[j]) ** 2 + (y - ys_sorted_by_x[j]) ** 2)
-                c += volume * kernel_value(kernel, r, h)
+            c = _fraction(xq, y, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume)
             if c < 0.5:
-                out[q] = y - dy * (0.5 - c) / (c_prev - c) if c_prev > c else y
+                fine = y - step
+                for k in range(4):
+                    fine += step / 4.0
+                    c = _fraction(xq, fine, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume)
+                    if c < 0.5:
+                        out[q] = fine - (step / 4.0) * (0.5 - c) / (c_prev - c) if c_prev > c else fine
+                        break
+                    c_prev = c
                 break
             c_prev = c
-            y += dy
+            y += step
     return out
 
 
@@ -48,18 +65,26 @@ def surface_height(x, y, stations, dr, h, kernel):
     return _elevations(y[order], x[order], np.asarray(stations, float), h, kernel, dr * dr)
 
 
-def crest(x, y, dr, h, kernel, level):
-    """Crest elevation above ``level`` and crest position: the highest of stations 4 dr apart
-    along the water, then refined on stations dr/2 apart and a parabola through the top three."""
+def crest(x, y, dr, h, kernel, level, depth):
+    """Crest height H above ``level`` and crest position x_c: the least-squares fit of
+    η = H sech²(k (x − x_c)), the form of (25), to the surface on stations dr apart over the crest
+    ± 1.44/k0 (where (25) is above a fifth of its height; k0 = √(3H/(4d³)) from the peak). The
+    highest point of the particle surface alone jumps by up to a particle spacing as surface
+    particles rise and settle; the fit uses the whole crest, with a soft-L1 loss of scale dr/4 so
+    that one particle lifted above the others moves it little."""
     coarse = np.arange(x.min() + 2 * dr, x.max() - 2 * dr, 4 * dr)
-    x0 = coarse[np.nanargmax(surface_height(x, y, coarse, dr, h, kernel))]
-    stations = x0 + 0.5 * dr * np.arange(-8, 9)
+    eta = surface_height(x, y, coarse, dr, h, kernel) - level
+    k_peak = int(np.nanargmax(eta))
+    peak, x_peak = max(eta[k_peak], dr), coarse[k_peak]
+    k0 = np.sqrt(3.0 * peak / (4.0 * depth**3))
+    stations = np.arange(x_peak - 1.44 / k0, x_peak + 1.44 / k0, dr)
     eta = surface_height(x, y, stations, dr, h, kernel) - level
-    k = int(np.nanargmax(eta))
-    if 0 < k < eta.size - 1 and np.isfinite(eta[k - 1]) and np.isfinite(eta[k + 1]):
-        a, b, c = eta[k - 1], eta[k], eta[k + 1]
-        denom = a - 2 * b + c
-        if denom < 0:
-            s = 0.5 * (a - c) / denom
-            return b - 0.25 * (a - c) * s, stations[k] + s * 0.5 * dr
-    return eta[k], stations[k]
+    wet = np.isfinite(eta)
+    stations, eta = stations[wet], eta[wet]
+
+    def misfit(q):
+        return q[0] / np.cosh(q[2] * (stations - q[1])) ** 2 - eta
+
+    fit = least_squares(misfit, [peak, x_peak, k0], loss="soft_l1", f_scale=0.25 * dr,
+                        bounds=([0.0, stations[0], 0.2 * k0], [3.0 * peak, stations[-1], 5.0 * k0]))
+    return float(fit.x[0]), float(fit.x[1])

@@ -82,3 +82,29 @@ def test_dr_sweep_converges():
 def test_book_shows_the_numbers_of_the_data():
     html = (ROOT / "book" / "_build" / "html" / "porous.html").read_text()
     assert f"{summary('solitary_porous')['porous']['height_mre_percent']:.2f}" in html
+
+
+def test_tolerance_table_and_the_residuals_it_promises():
+    """The cost page's tolerance figure: each bed at two or more tolerances, and every solve of a
+    finished run reached its tolerance."""
+    rows = table("tolerance")
+    for case in {r["case"] for r in rows}:
+        assert len({r["tolerance"] for r in rows if r["case"] == case}) >= 2
+    for r in rows:
+        if r["status"] == "complete":
+            ds = open_result(RESULTS / "runs" / f"{r['run']}.nc")
+            assert ds["ppe_residual"].values.max() <= float(r["tolerance"]) * 1.0001, r["run"]
+            assert np.isfinite(float(r["error_percent"]))
+
+
+def test_runs_of_the_same_scene_hold_the_same_data():
+    """A sweep point at a default value is a copy of the run with that scene (rule same_run)."""
+    by_scene = {}
+    for path in sorted((RESULTS / "runs").glob("*.nc")):
+        ds = open_result(path)
+        by_scene.setdefault(json.dumps(ds.attrs["scene"], sort_keys=True), []).append(ds)
+    groups = [g for g in by_scene.values() if len(g) > 1]
+    assert groups, "the config should sweep through at least one default value"
+    for first, *others in groups:
+        for other in others:
+            assert np.array_equal(first["x"].values, other["x"].values)

@@ -8,6 +8,7 @@ rule book:
         expand("results/runs/{run}.nc", run=RUNS),
         "results/tables/interface.csv",
         "results/tables/dr.csv",
+        "results/tables/tolerance.csv",
         sorted(glob.glob("book/*.md")),
         "book/_config.yml",
         "book/_toc.yml",

@@ -11,9 +11,26 @@ rule run:
         "results/logs/{run}.log",
     benchmark:
         "results/benchmarks/{run}.tsv"
-    threads: 2
+    wildcard_constraints:
+        run=one_of(SIMULATED),
+    priority: lambda w: cost(w.run)
+    # one thread a run: two single-threaded runs side by side do 1.5× the work of one run on two
+    # threads (measured: 9.7 s for two vs 6.4 s for one, rigid scene, dr = 0.01 m, 0.3 s)
+    threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} isph run {input.scene} -o {output} {params.sets} > {log} 2>&1 || [ $? -eq 3 ]"
+
+
+rule same_run:
+    """A run whose resolved scene is another run's: a copy of that run's file, not a second run."""
+    input:
+        lambda w: f"results/runs/{SAME_AS[w.run]}.nc",
+    output:
+        "results/runs/{run}.nc",
+    wildcard_constraints:
+        run=one_of(SAME_AS),
+    shell:
+        "cp {input} {output}"
 
 
 rule summary:
@@ -28,12 +45,13 @@ rule summary:
 
 
 rule tables:
-    """Sweep tables: interface width and model, dr (error against wall time)."""
+    """Sweep tables: interface width and model; dr and solver tolerance (error against wall time)."""
     input:
         expand("results/summaries/{run}.json", run=RUNS),
     output:
         interface="results/tables/interface.csv",
         dr="results/tables/dr.csv",
+        tolerance="results/tables/tolerance.csv",
     params:
         runs=RUNS,
         sweeps=config["sweeps"],

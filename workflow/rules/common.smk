@@ -1,4 +1,9 @@
+import math
+import re
+
 from snakemake.utils import validate
+
+from isph.scene import load_scene
 
 validate(config, "../schemas/config.schema.yaml")
 
@@ -18,6 +23,35 @@ def _runs(config):
 
 
 RUNS = _runs(config)
+SCENES = {name: load_scene(*RUNS[name]) for name in RUNS}  # a bad sweep value stops here, before any run
+
+
+def _same_as(scenes):
+    """Runs whose resolved scene is an earlier run's (e.g. a sweep point at the default value):
+    name -> that earlier run, which is the one simulated."""
+    first, same = {}, {}
+    for name, scene in scenes.items():
+        same_scene = first.setdefault(scene.to_json(), name)
+        if same_scene != name:
+            same[name] = same_scene
+    return same
+
+
+SAME_AS = _same_as(SCENES)
+SIMULATED = [name for name in RUNS if name not in SAME_AS]
+
+
+def cost(name):
+    """Rough cost of a run, in particle-steps / 1e6 (tank cells × steps), to start the largest first."""
+    sc = SCENES[name]
+    n = sc.numerics
+    steps = sc.numerics.t_end / (n.dt or n.dt_max)
+    return int(sc.tank.length * sc.tank.height / n.dr ** 2 * steps / 1e6)
+
+
+def one_of(names):
+    """A wildcard constraint matching exactly these names."""
+    return "|".join(re.escape(n) for n in names) or "(?!)"
 
 
 def sweep_runs(sweep):

@@ -1,4 +1,5 @@
-"""Sweep tables from the per-run summaries: the interface layer (B, model) and dr with run time."""
+"""Sweep tables from the per-run summaries: the interface layer (B, model), and dr and the solver
+tolerance with run time."""
 
 import csv
 import json
@@ -22,7 +23,8 @@ def _row(name, summary):
     sc = summary["scene"]
     return {"run": name, "case": sc["name"], "dr": sc["numerics"]["dr"],
             "interface_model": sc["interface"]["model"] if sc["porous"] else "",
-            "interface_width": (sc["interface"]["width"] or sc["numerics"]["dr"]) if sc["porous"] else "",
+            "interface_width": sc["interface"]["width"] if sc["porous"] else "",
+            "tolerance": sc["numerics"]["tolerance"],
             "status": summary["status"], "error_percent": _error(summary),
             "celerity_error_percent": summary.get("rigid", {}).get("celerity_error_percent"),
             "wall_seconds": summary["wall_seconds"], "particles": summary["particles"],
@@ -36,15 +38,17 @@ def write(path, rows):
         writer.writerows(rows)
 
 
-def main(runs, sweeps, out_interface, out_dr):
+def main(runs, sweeps, out):
     def members(sweep):
         return [n for n in runs if n.startswith(f"{sweep}__")] if sweep in sweeps else []
 
     interface = ["solitary_porous"] if "solitary_porous" in runs else []
-    interface += members("interface_width") + members("interface_model")
-    write(out_interface, [_row(n, _load(n)) for n in interface] or [_row(n, _load(n)) for n in runs][:1])
-    write(out_dr, [_row(n, _load(n)) for n in members("dr")] or [_row(n, _load(n)) for n in runs][:1])
+    tables = {"interface": interface + members("interface_width") + members("interface_model"),
+              "dr": members("dr"), "tolerance": members("tolerance")}
+    for table, names in tables.items():
+        if not names:
+            raise SystemExit(f"tables: no runs for the {table} table; the config needs its sweep")
+        write(out[table], [_row(n, _load(n)) for n in names])
 
 
-main(snakemake.params.runs, snakemake.params.sweeps, snakemake.output.interface,  # noqa: F821
-     snakemake.output.dr)  # noqa: F821
+main(snakemake.params.runs, snakemake.params.sweeps, snakemake.output)  # noqa: F821

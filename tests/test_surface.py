@@ -1,0 +1,50 @@
+"""The free surface measured from particles, and the crest fitted to it."""
+
+import numpy as np
+import pytest
+
+from isph.kernels import KERNELS
+from isph.surface import crest, surface_height
+
+DR, D, A, X0 = 0.01, 0.2, 0.06, 1.5
+H = 1.3 * DR
+
+
+def wave_particles(phase=0.0):
+    """Particles on a dr lattice filling the water under (25) η = a sech²(k(x − x0)), shifted
+    vertically by ``phase`` dr (the lattice does not line up with the surface)."""
+    k = np.sqrt(3 * A / (4 * D**3))
+    x, y = np.meshgrid(np.arange(DR / 2, 3.0, DR), np.arange(DR / 2, D + A + DR, DR) + phase * DR)
+    keep = y < D + A / np.cosh(k * (x - X0)) ** 2
+    return x[keep], y[keep]
+
+
+def test_flat_surface_is_the_top_of_the_cells():
+    x, y = np.meshgrid(np.arange(DR / 2, 1.0, DR), np.arange(DR / 2, D, DR))
+    eta = surface_height(x.ravel(), y.ravel(), [0.3, 0.5, 0.7], DR, H, KERNELS["cubic"])
+    assert eta == pytest.approx(D, abs=0.02 * DR)
+
+
+@pytest.mark.parametrize("phase", [0.0, 0.25, 0.5])
+def test_crest_fit_finds_the_height_and_position(phase):
+    """The lattice fills the wave in steps of dr, so the fit is held to a quarter of a spacing
+    in height (0.4 % of a here) and a spacing in position."""
+    x, y = wave_particles(phase)
+    height, position = crest(x, y, DR, H, KERNELS["cubic"], D, D)
+    assert height == pytest.approx(A, abs=0.25 * DR)
+    assert position == pytest.approx(X0, abs=DR)
+
+
+def test_a_heap_on_the_crest_moves_the_fit_little():
+    """Three particles one spacing above the crest raise the highest surface point by about a
+    spacing (measured 0.98 dr); the fitted height moves by under a tenth of one (measured 0.05)."""
+    x, y = wave_particles()
+    near = np.arange(X0 - 0.1, X0 + 0.1, DR / 2)
+    base, _ = crest(x, y, DR, H, KERNELS["cubic"], D, D)
+    peak = np.nanmax(surface_height(x, y, near, DR, H, KERNELS["cubic"]))
+    top = y[np.abs(x - X0) < DR / 2].max()
+    x = np.r_[x, X0 + DR * np.arange(-1, 2)]
+    y = np.r_[y, np.full(3, top + DR)]
+    heaped, _ = crest(x, y, DR, H, KERNELS["cubic"], D, D)
+    assert np.nanmax(surface_height(x, y, near, DR, H, KERNELS["cubic"])) - peak > 0.5 * DR
+    assert abs(heaped - base) < 0.1 * DR
