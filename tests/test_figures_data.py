@@ -108,3 +108,12 @@ def test_runs_of_the_same_scene_hold_the_same_data():
     for first, *others in groups:
         for other in others:
             assert np.array_equal(first["x"].values, other["x"].values)
+
+
+def test_every_simulated_run_has_its_rule_time():
+    """The reproduce page's table of rule times: one benchmark per simulated (not copied) run."""
+    scenes = {json.dumps(open_result(p).attrs["scene"], sort_keys=True) for p in (RESULTS / "runs").glob("*.nc")}
+    timed = [f for f in (RESULTS / "benchmarks").glob("*.tsv") if f.stem != "tables"]
+    assert len(timed) >= len(scenes)
+    assert (RESULTS / "benchmarks" / "tables.tsv").is_file()
+    assert len(list((RESULTS / "benchmarks" / "summary").glob("*.tsv"))) == len(list((RESULTS / "runs").glob("*.nc")))

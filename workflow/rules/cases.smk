@@ -40,6 +40,8 @@ rule summary:
         rigid=lambda w: "results/runs/solitary_rigid.nc" if w.run == "solitary_porous" else [],
     output:
         "results/summaries/{run}.json",
+    benchmark:
+        "results/benchmarks/summary/{run}.tsv"
     script:
         "../scripts/summary.py"
 
@@ -52,6 +54,8 @@ rule tables:
         interface="results/tables/interface.csv",
         dr="results/tables/dr.csv",
         tolerance="results/tables/tolerance.csv",
+    benchmark:
+        "results/benchmarks/tables.tsv"
     params:
         runs=RUNS,
         sweeps=config["sweeps"],
