@@ -27,7 +27,7 @@ sweeps:
   tolerance:                 # relative residual of the pressure solve: what accuracy it buys
     cases: [solitary_rigid, solitary_porous]
     key: numerics.tolerance
-    values: [1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7]
+    values: [1.0e-4, 1.0e-5, 1.0e-6]
   # The stability study (coarse particles, dr = 0.02 m: it is the stiffness, not the resolution,
   # that is under test). Failures are results: the stability page lists them.
   friction_exact:            # grains 5.5, 1, 0.5, 0.2 mm: k_p falls by orders of magnitude

@@ -14,7 +14,7 @@ sweeps:
   interface_model:
     cases: [solitary_porous]
     key: interface.model
-    values: [averaged]
+    values: [averaged, none]
   dr:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr
