@@ -133,11 +133,15 @@ def describe(path):
         lines.append(f"  failure: {at.get('failure')}")
     if at["scene"]["initial"]["kind"] == "solitary" and ds["sample_time"].values.max() >= VALIDATION_WINDOW[1] - 1e-6:
         v = rigid_validation(ds)
-        lines.append(f"  celerity {v['celerity']:.4f} m/s vs {v['celerity_theory']:.4f} "
+        lines.append(f"  against (25): celerity {v['celerity']:.4f} m/s vs {v['celerity_theory']:.4f} "
                      f"({v['celerity_error_percent']:+.2f} %), crest-height error "
                      f"{v['crest_height_mre_percent']:.2f} %")
         lines.append("  profile RMS / a: " + ", ".join(f"t={k}: {r:.3f}"
                                                       for k, r in v["profile_rms_over_a"].items()))
+        if at["scene"]["porous"]:
+            w = porous_validation(ds)
+            lines.append(f"  against (27): wave-height error {w['height_mre_percent']:.2f} % over "
+                         f"x = {w['x_range'][0]:.2f}-{w['x_range'][1]:.2f} m of crest travel")
     return "\n".join(lines)
 
 

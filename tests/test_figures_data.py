@@ -117,3 +117,11 @@ def test_every_simulated_run_has_its_rule_time():
     assert len(timed) >= len(scenes)
     assert (RESULTS / "benchmarks" / "tables.tsv").is_file()
     assert len(list((RESULTS / "benchmarks" / "summary").glob("*.tsv"))) == len(list((RESULTS / "runs").glob("*.nc")))
+
+
+def test_info_reports_the_porous_error_of_the_summary():
+    """`isph info` on the porous case gives the same error against (27) as the porous page."""
+    from isph.analysis import describe
+
+    text = describe(RESULTS / "runs" / "solitary_porous.nc")
+    assert f"against (27): wave-height error {summary('solitary_porous')['porous']['height_mre_percent']:.2f} %" in text
