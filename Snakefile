@@ -13,7 +13,5 @@ rule reproduce_all:
     name: "reproduce-all"
     input:
         expand("results/runs/{run}.nc", run=RUNS),
-        "results/tables/interface.csv",
-        "results/tables/dr.csv",
-        "results/tables/tolerance.csv",
+        TABLE_FILES,
         "book/_build/html/index.html",

@@ -59,6 +59,15 @@ def _git():
         return "unknown", True
 
 
+def _history_line():
+    """A CF history entry: the UTC time and the command line."""
+    return f"{_utc_now()} {' '.join(sys.argv)}"
+
+
+def _utc_now():
+    return datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
 def versions():
     import numba
     import scipy
@@ -77,11 +86,10 @@ class Writer:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         ds = self.ds = netCDF4.Dataset(self.path, "w", format="NETCDF4")
         rev, dirty = _git()
-        now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
         ds.setncatts({
             "Conventions": "CF-1.8", "featureType": "trajectory", "title": f"isph run of {scene.name}",
-            "source": f"isph {isph.__version__} (incompressible SPH)", "date_created": now,
-            "history": f"{now} {' '.join(sys.argv)}", "git_commit": rev, "git_dirty": int(dirty),
+            "source": f"isph {isph.__version__} (incompressible SPH)",
+            "date_created": _utc_now(), "history": _history_line(), "git_commit": rev, "git_dirty": int(dirty),
             "versions": json.dumps(versions()), "scene": scene.to_json(), "status": "running",
             "n_particles": particles.n, "n_fluid": particles.n_fluid, **(extra_attrs or {})})
         ds.createDimension("trajectory", particles.n)
@@ -121,8 +129,7 @@ class Writer:
             self.ds = netCDF4.Dataset(self.path, "a")
         except OSError as err:
             raise SceneError(f"--resume: cannot open {path} ({err})") from None
-        now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
-        self.ds.setncatts({"status": "running", "history": f"{self.ds.history}\n{now} {' '.join(sys.argv)}"})
+        self.ds.setncatts({"status": "running", "history": f"{self.ds.history}\n{_history_line()}"})
         self._steps = []
         self.n = dict(counts)
         return self

@@ -102,7 +102,7 @@ def simulate(scene, path, progress=None, resume=False, checkpoint_every=60.0):
         print(f"{path}: no checkpoint to resume from; starting at t = 0", file=sys.stderr)
     loop, writer = resumed or _start(scene, path)
     state, stepper, n = loop.state, loop.stepper, scene.numerics
-    t_start = last_checkpoint = time.perf_counter()
+    t_start = time.perf_counter()  # wall time since then is not yet in loop.wall_before
     wall = loop.wall_before
     try:
         while state.t < n.t_end * (1 - 1e-12):
@@ -121,10 +121,10 @@ def simulate(scene, path, progress=None, resume=False, checkpoint_every=60.0):
             if state.t >= loop.next_sample * (1 - 1e-9):
                 _sample(writer, state)
                 loop.next_sample += scene.output.interval
-                if time.perf_counter() - last_checkpoint >= checkpoint_every:
+                if time.perf_counter() - t_start >= checkpoint_every:
                     loop.counts, loop.wall_before = writer.counts(), wall
                     checkpoint.save(path, loop)
-                    t_start = last_checkpoint = time.perf_counter()
+                    t_start = time.perf_counter()
             if progress:
                 progress(state.t, dt, state.step / max(wall, 1e-9))
     except Unstable as err:

@@ -46,7 +46,7 @@ def _elevations(ys_sorted_by_x, x_sorted, stations, h, kernel, volume):
             c = _fraction(xq, y, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume)
             if c < 0.5:
                 fine = y - step
-                for k in range(4):
+                for _ in range(4):
                     fine += step / 4.0
                     c = _fraction(xq, fine, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume)
                     if c < 0.5:

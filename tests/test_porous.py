@@ -7,7 +7,7 @@ from scipy.integrate import solve_ivp
 from isph.analysis import open_result
 from isph.porous import drag_factor, explicit_limit
 from isph.theory import forchheimer, hydraulic_conductivity, permeability
-from test_runs import run_cli
+from test_runs import finished_run, run_cli
 
 
 def test_permeability_and_forchheimer_coefficient_to_the_papers_digits():
@@ -47,10 +47,7 @@ def test_explicit_drag_breaks_past_its_limit_and_exact_does_not():
 
 @pytest.fixture(scope="module")
 def darcy(tmp_path_factory, scenes):
-    out = tmp_path_factory.mktemp("darcy") / "darcy.nc"
-    proc = run_cli(scenes / "darcy_column.toml", out)
-    assert proc.returncode == 0, proc.stderr
-    return open_result(out)
+    return finished_run(tmp_path_factory, scenes / "darcy_column.toml")
 
 
 def test_seepage_velocity_follows_darcys_law(darcy):

@@ -14,27 +14,32 @@ from isph.analysis import bed_pressure, open_result, rigid_validation
 from isph.theory import solitary_celerity
 
 
+def cli_args(scene, out, *overrides):
+    """`isph run scene -o out --set o ...` as an argument list."""
+    return [sys.executable, "-m", "isph.cli", "run", str(scene), "-o", str(out)] + [
+        a for o in overrides for a in ("--set", o)]
+
+
 def run_cli(scene, out, *overrides):
-    args = [sys.executable, "-m", "isph.cli", "run", str(scene), "-o", str(out)]
-    for o in overrides:
-        args += ["--set", o]
-    return subprocess.run(args, capture_output=True, text=True)
+    return subprocess.run(cli_args(scene, out, *overrides), capture_output=True, text=True)
+
+
+def finished_run(tmp_path_factory, scene, *overrides):
+    """Run ``scene`` into a fresh temporary file, require exit status 0, and open the result."""
+    out = tmp_path_factory.mktemp(scene.stem) / f"{scene.stem}.nc"
+    proc = run_cli(scene, out, *overrides)
+    assert proc.returncode == 0, proc.stderr
+    return open_result(out)
 
 
 @pytest.fixture(scope="module")
 def still(tmp_path_factory, scenes):
-    out = tmp_path_factory.mktemp("still") / "still.nc"
-    proc = run_cli(scenes / "still_tank.toml", out)
-    assert proc.returncode == 0, proc.stderr
-    return open_result(out)
+    return finished_run(tmp_path_factory, scenes / "still_tank.toml")
 
 
 @pytest.fixture(scope="module")
 def coarse_wave(tmp_path_factory, scenes):
-    out = tmp_path_factory.mktemp("wave") / "wave.nc"
-    proc = run_cli(scenes / "solitary_rigid.toml", out, "numerics.dr=0.02")
-    assert proc.returncode == 0, proc.stderr
-    return open_result(out)
+    return finished_run(tmp_path_factory, scenes / "solitary_rigid.toml", "numerics.dr=0.02")
 
 
 def test_hydrostatic_tank_keeps_its_particles_in_the_tank(still):
@@ -117,8 +122,7 @@ def test_killed_run_resumes_to_the_same_data(tmp_path, scenes):
     sets = ["numerics.dr=0.02", "numerics.t_end=0.4", "output.times=[0.2, 0.4]", "output.interval=0.05"]
     whole, killed = tmp_path / "whole.nc", tmp_path / "killed.nc"
     assert run_cli(scenes / "solitary_rigid.toml", whole, *sets).returncode == 0
-    args = [sys.executable, "-m", "isph.cli", "run", str(scenes / "solitary_rigid.toml"), "-o", str(killed),
-            "--checkpoint-every", "0"] + [a for s in sets for a in ("--set", s)]
+    args = cli_args(scenes / "solitary_rigid.toml", killed, *sets) + ["--checkpoint-every", "0"]
     ckpt = killed.with_name(killed.name + ".checkpoint")
     proc = subprocess.Popen(args, stderr=subprocess.PIPE)
     seen = set()
@@ -146,9 +150,7 @@ def test_killed_run_resumes_to_the_same_data(tmp_path, scenes):
 def test_resume_refuses_a_different_scene(tmp_path, scenes):
     out = tmp_path / "r.nc"
     sets = ["numerics.dr=0.02", "numerics.t_end=0.02", "output.times=[0.02]", "output.interval=0.01"]
-    args = [sys.executable, "-m", "isph.cli", "run", str(scenes / "solitary_rigid.toml"), "-o", str(out)]
-    proc = subprocess.run(args + [a for s in sets for a in ("--set", s)], capture_output=True, text=True)
-    assert proc.returncode == 0
+    assert run_cli(scenes / "solitary_rigid.toml", out, *sets).returncode == 0
     # a run killed before it ends leaves its checkpoint; fake one from a second run's scene
     from isph import checkpoint
     from isph.run import Loop
@@ -157,6 +159,6 @@ def test_resume_refuses_a_different_scene(tmp_path, scenes):
     checkpoint.save(out, Loop(other.to_json(), None, [], 0.0))
     with netCDF4.Dataset(out, "a") as ds:
         ds.status = "running"
-    proc = subprocess.run(args + ["--resume"] + [a for s in sets for a in ("--set", s)],
+    proc = subprocess.run(cli_args(scenes / "solitary_rigid.toml", out, *sets) + ["--resume"],
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "differs" in proc.stderr and proc.stderr.count("\n") == 1

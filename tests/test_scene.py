@@ -1,11 +1,9 @@
 """Every bad input gives a one-line error naming the key and the allowed range, exit 2, no file."""
 
-import subprocess
-import sys
-
 import pytest
 
 from isph.scene import SceneError, load_scene
+from test_runs import run_cli
 
 BAD = [  # (override, words the message must contain)
     ("numerics.dr=0", "numerics.dr"),
@@ -68,8 +66,7 @@ def test_overrides_and_defaults_resolve(scenes):
                                       "numerics.dt=0.05", "numerics.t_end=-1"])
 def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, override):
     out = tmp_path / "x.nc"
-    proc = subprocess.run([sys.executable, "-m", "isph.cli", "run", str(scenes / "solitary_rigid.toml"),
-                           "-o", str(out), "--set", override], capture_output=True, text=True)
+    proc = run_cli(scenes / "solitary_rigid.toml", out, override)
     assert proc.returncode == 2
     assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
     assert not out.exists()
@@ -77,7 +74,6 @@ def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, override):
 
 def test_cli_missing_scene_file_exits_2_and_writes_nothing(tmp_path):
     out = tmp_path / "x.nc"
-    proc = subprocess.run([sys.executable, "-m", "isph.cli", "run", str(tmp_path / "nope.toml"), "-o", str(out)],
-                          capture_output=True, text=True)
+    proc = run_cli(tmp_path / "nope.toml", out)
     assert proc.returncode == 2 and "no such scene file" in proc.stderr and proc.stderr.count("\n") == 1
     assert not out.exists()

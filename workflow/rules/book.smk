@@ -6,9 +6,7 @@ rule book:
     input:
         expand("results/summaries/{run}.json", run=RUNS),
         expand("results/runs/{run}.nc", run=RUNS),
-        "results/tables/interface.csv",
-        "results/tables/dr.csv",
-        "results/tables/tolerance.csv",
+        TABLE_FILES,
         sorted(glob.glob("book/*.md")),
         "book/_config.yml",
         "book/_toc.yml",

@@ -51,13 +51,10 @@ rule tables:
     input:
         expand("results/summaries/{run}.json", run=RUNS),
     output:
-        interface="results/tables/interface.csv",
-        dr="results/tables/dr.csv",
-        tolerance="results/tables/tolerance.csv",
+        **{table: f"results/tables/{table}.csv" for table in TABLES},
     benchmark:
         "results/benchmarks/tables.tsv"
     params:
-        runs=RUNS,
-        sweeps=config["sweeps"],
+        tables=TABLES,
     script:
         "../scripts/tables.py"

@@ -1,4 +1,3 @@
-import math
 import re
 
 from snakemake.utils import validate
@@ -45,7 +44,7 @@ def cost(name):
     """Rough cost of a run, in particle-steps / 1e6 (tank cells × steps), to start the largest first."""
     sc = SCENES[name]
     n = sc.numerics
-    steps = sc.numerics.t_end / (n.dt or n.dt_max)
+    steps = n.t_end / (n.dt or n.dt_max)
     return int(sc.tank.length * sc.tank.height / n.dr ** 2 * steps / 1e6)
 
 
@@ -54,5 +53,12 @@ def one_of(names):
     return "|".join(re.escape(n) for n in names) or "(?!)"
 
 
-def sweep_runs(sweep):
-    return [name for name in RUNS if name.startswith(f"{sweep}__")]
+def sweep_runs(*sweeps):
+    """The runs of these sweeps, sweep by sweep."""
+    return [name for sweep in sweeps for name in RUNS if name.startswith(f"{sweep}__")]
+
+
+# the sweep tables (results/tables/<table>.csv) and the runs in each
+TABLES = {"interface": [c for c in ["solitary_porous"] if c in RUNS] + sweep_runs("interface_width", "interface_model"),
+          "dr": sweep_runs("dr"), "tolerance": sweep_runs("tolerance")}
+TABLE_FILES = expand("results/tables/{table}.csv", table=TABLES)

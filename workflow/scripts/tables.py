@@ -38,17 +38,11 @@ def write(path, rows):
         writer.writerows(rows)
 
 
-def main(runs, sweeps, out):
-    def members(sweep):
-        return [n for n in runs if n.startswith(f"{sweep}__")] if sweep in sweeps else []
-
-    interface = ["solitary_porous"] if "solitary_porous" in runs else []
-    tables = {"interface": interface + members("interface_width") + members("interface_model"),
-              "dr": members("dr"), "tolerance": members("tolerance")}
+def main(tables, out):
     for table, names in tables.items():
         if not names:
             raise SystemExit(f"tables: no runs for the {table} table; the config needs its sweep")
         write(out[table], [_row(n, _load(n)) for n in names])
 
 
-main(snakemake.params.runs, snakemake.params.sweeps, snakemake.output)  # noqa: F821
+main(snakemake.params.tables, snakemake.output)  # noqa: F821
