@@ -3,24 +3,31 @@ over many steps.
 
 The PPE matrix changes little from one step to the next, so a smoothed-aggregation hierarchy
 (pyamg) built at one step stays a good preconditioner for the following ones: each V-cycle
-smooths with the current matrix on the finest level (weighted Jacobi, two sweeps before and
-after) and corrects with the stored coarse levels. The hierarchy is rebuilt when a solve needs
-more than twice the iterations it needed right after the last build.
+smooths with the current matrix on the finest level (weighted Jacobi, one sweep before and one
+after) and corrects with the stored coarse levels. The hierarchy is rebuilt (about 30 ms at
+dr = 0.01 m) when a solve needs more than 1.5 times the iterations it needed right after the last
+build. Both choices are the fastest measured over the whole rigid validation run at dr = 0.01 m
+(rtol 1e-5, 2 threads; ms per step, mean PPE iterations, builds): rebuild at 2× with one sweep
+17.1 ms, 20.0, 2; at 1.5× with one sweep 14.8 ms, 16.1, 10; at 1.5× with two sweeps 15.8 ms,
+11.6, 5; at 1.25× with one sweep 15.1 ms, 14.4, 56.
+
+The whole solve (CG and its V-cycles) is one compiled function over the levels' CSR arrays, held
+in typed lists; the lists are rebuilt from the plain arrays after unpickling (checkpoints).
 """
 
 import numpy as np
 import pyamg
 import scipy.sparse as sp
+from numba.typed import List
 
 from isph.jit import pjit, prange
-from isph.sparse import csr_matvec, dot
+from isph.sparse import csr_matvec
 
 
 @pjit
-def _jacobi(indptr, indices, data, weight_over_diag, b, x, sweeps, start_from_zero):
-    """x ← x + ω D⁻¹ (b − A x), ``sweeps`` times."""
+def _jacobi(indptr, indices, data, weight_over_diag, b, x, r, sweeps, start_from_zero):
+    """x ← x + ω D⁻¹ (b − A x), ``sweeps`` times (the first one from x = 0 when asked)."""
     n = b.size
-    r = np.empty(n)
     for sweep in range(sweeps):
         if sweep == 0 and start_from_zero:
             for i in prange(n):
@@ -35,35 +42,123 @@ def _jacobi(indptr, indices, data, weight_over_diag, b, x, sweeps, start_from_ze
             x[i] += weight_over_diag[i] * r[i]
 
 
-class _Level:
-    """One level: its operator, the Jacobi weights ω/D (ω = 4/(3 ρ(D⁻¹A))), and the prolongation
-    to it from the next coarser level."""
-
-    def __init__(self, A, P=None):
-        self.omega = 4.0 / (3.0 * pyamg.util.linalg.approximate_spectral_radius(sp.diags(1.0 / A.diagonal()) @ A))
-        self.set_operator(A)
-        self.P = None if P is None else P.tocsr()
-        self.R = None if P is None else self.P.T.tocsr()
-
-    def set_operator(self, A):
-        self.A = A
-        self.weight_over_diag = self.omega / A.diagonal()
+@pjit
+def _residual(indptr, indices, data, b, x, r):
+    """r = b − A x."""
+    for i in prange(b.size):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * x[indices[k]]
+        r[i] = b[i] - s
 
 
-def _matvec(M, x):
-    out = np.empty(M.shape[0])
-    csr_matvec(M.indptr, M.indices, M.data, x, out)
+@pjit
+def _add_prolonged(indptr, indices, data, coarse, x):
+    """x += P coarse."""
+    for i in prange(x.size):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * coarse[indices[k]]
+        x[i] += s
+
+
+@pjit
+def _vcycle(A, P, R, weights, coarse_inverse, sweeps, b, x, r):
+    """x[0] = V-cycle applied to b[0]; A, P, R are lists of (indptr, indices, data) per level."""
+    last = len(b) - 1
+    for lv in range(last):
+        _jacobi(A[lv][0], A[lv][1], A[lv][2], weights[lv], b[lv], x[lv], r[lv], sweeps, True)
+        _residual(A[lv][0], A[lv][1], A[lv][2], b[lv], x[lv], r[lv])
+        csr_matvec(R[lv][0], R[lv][1], R[lv][2], r[lv], b[lv + 1])
+    bc, xc = b[last], x[last]
+    for i in prange(xc.size):
+        s = 0.0
+        for j in range(bc.size):
+            s += coarse_inverse[i, j] * bc[j]
+        xc[i] = s
+    for lv in range(last - 1, -1, -1):
+        _add_prolonged(P[lv][0], P[lv][1], P[lv][2], x[lv + 1], x[lv])
+        _jacobi(A[lv][0], A[lv][1], A[lv][2], weights[lv], b[lv], x[lv], r[lv], sweeps, False)
+
+
+@pjit
+def _pcg(A, P, R, weights, coarse_inverse, sweeps, b, x, r, rhs, sol, rtol, max_iterations):
+    """CG on A[0] sol = rhs from the guess in sol (updated in place), preconditioned by one
+    V-cycle; returns (iterations, relative residual ‖rhs − A sol‖/‖rhs‖)."""
+    n = rhs.size
+    ip, ix, data = A[0]
+    res = np.empty(n)
+    q = np.empty(n)
+    bb = 0.0
+    for i in range(n):
+        bb += rhs[i] * rhs[i]
+    if bb == 0.0:
+        sol[:] = 0.0
+        return 0, 0.0
+    _residual(ip, ix, data, rhs, sol, res)
+    b[0][:] = res
+    _vcycle(A, P, R, weights, coarse_inverse, sweeps, b, x, r)
+    d = x[0].copy()
+    rz = 0.0
+    rr = 0.0
+    for i in range(n):
+        rz += res[i] * d[i]
+        rr += res[i] * res[i]
+    it = 0
+    while rr > rtol * rtol * bb and it < max_iterations:
+        csr_matvec(ip, ix, data, d, q)
+        dq = 0.0
+        for i in range(n):
+            dq += d[i] * q[i]
+        alpha = rz / dq
+        rr = 0.0
+        for i in range(n):
+            sol[i] += alpha * d[i]
+            res[i] -= alpha * q[i]
+            rr += res[i] * res[i]
+        b[0][:] = res
+        _vcycle(A, P, R, weights, coarse_inverse, sweeps, b, x, r)
+        z = x[0]
+        rz_new = 0.0
+        for i in range(n):
+            rz_new += res[i] * z[i]
+        beta = rz_new / rz
+        rz = rz_new
+        for i in range(n):
+            d[i] = z[i] + beta * d[i]
+        it += 1
+    return it, np.sqrt(rr / bb)
+
+
+@pjit
+def _diagonal(indptr, indices, data):
+    out = np.zeros(indptr.size - 1)
+    for i in prange(out.size):
+        for k in range(indptr[i], indptr[i + 1]):
+            if indices[k] == i:
+                out[i] = data[k]
     return out
+
+
+def _csr(M):
+    M = M.tocsr()
+    return (M.indptr.astype(np.int32), M.indices.astype(np.int32), M.data.astype(np.float64))
 
 
 class AMGSolver:
     """CG preconditioned by a smoothed-aggregation V-cycle, its hierarchy kept between solves."""
 
-    def __init__(self, max_coarse=300):
-        self.max_coarse = max_coarse
-        self.levels = None
+    def __init__(self, max_coarse=300, sweeps=1, rebuild_factor=1.5):
+        self.max_coarse, self.sweeps, self.rebuild_factor = max_coarse, sweeps, rebuild_factor
+        self.levels = None  # per level: A, ω, ω/diag(A), P from the next coarser level, R = Pᵀ
         self.iterations_after_build = 0
         self.builds = 0
+        self._compiled = None
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_compiled"] = None  # typed lists do not pickle; rebuilt on the next solve
+        return state
 
     def _build(self, A):
         # pyamg starts its spectral-radius estimates from random vectors: seed them, so that two
@@ -72,57 +167,47 @@ class AMGSolver:
         np.random.seed(0)
         try:
             ml = pyamg.smoothed_aggregation_solver(A, symmetry="hermitian", max_coarse=self.max_coarse)
-            self.levels = [_Level(lv.A.tocsr(), getattr(lv, "P", None)) for lv in ml.levels]
+            self.levels = []
+            for lv in ml.levels:
+                Al = lv.A.tocsr()
+                omega = 4.0 / (3.0 * pyamg.util.linalg.approximate_spectral_radius(sp.diags(1.0 / Al.diagonal()) @ Al))
+                P = getattr(lv, "P", None)
+                self.levels.append({"A": _csr(Al), "omega": omega, "weights": omega / Al.diagonal(),
+                                    "P": None if P is None else _csr(P), "R": None if P is None else _csr(P.T)})
         finally:
             np.random.set_state(saved)
-        self.coarse_inverse = sp.csr_matrix(np.linalg.inv(self.levels[-1].A.toarray()))
+        last = ml.levels[-1].A
+        self.coarse_inverse = np.linalg.inv(last.toarray())
+        self._compiled = None
         self.builds += 1
 
-    def _vcycle(self, b, level=0):
-        if level == len(self.levels) - 1:
-            return _matvec(self.coarse_inverse, b)
-        lv = self.levels[level]
-        A = lv.A
-        x = np.empty(b.size)
-        _jacobi(A.indptr, A.indices, A.data, lv.weight_over_diag, b, x, 2, True)
-        x += _matvec(lv.P, self._vcycle(_matvec(lv.R, b - _matvec(A, x)), level + 1))
-        _jacobi(A.indptr, A.indices, A.data, lv.weight_over_diag, b, x, 2, False)
-        return x
-
-    def _pcg(self, A, b, x, rtol, max_iterations):
-        bb = dot(b, b)
-        if bb == 0.0:
-            x[:] = 0.0
-            return 0, 0.0
-        r = b - _matvec(A, x)
-        z = self._vcycle(r)
-        d = z.copy()
-        rz = dot(r, z)
-        rr = dot(r, r)
-        it = 0
-        while rr > rtol * rtol * bb and it < max_iterations:
-            q = _matvec(A, d)
-            alpha = rz / dot(d, q)
-            x += alpha * d
-            r -= alpha * q
-            z = self._vcycle(r)
-            rz, rz_old = dot(r, z), rz
-            rr = dot(r, r)
-            d = z + (rz / rz_old) * d
-            it += 1
-        return it, float(np.sqrt(rr / bb))
+    def _lists(self):
+        """Typed lists of the levels' arrays and work vectors for the compiled solve."""
+        if self._compiled is None:
+            A, P, R, weights, b, x, r = (List() for _ in range(7))
+            for lv in self.levels:
+                A.append(lv["A"])
+                weights.append(lv["weights"])
+                for vectors in (b, x, r):
+                    vectors.append(np.zeros(lv["A"][0].size - 1))
+                if lv["P"] is not None:
+                    P.append(lv["P"])
+                    R.append(lv["R"])
+            self._compiled = (A, P, R, weights, b, x, r)
+        return self._compiled
 
     def solve(self, A, b, x, rtol, max_iterations):
-        """Solve A x = b in place from the guess x; returns (iterations, relative residual)."""
-        if self.levels is None or self.levels[0].A.shape != A.shape:
+        """Solve A x = b in place from the guess x (A: CSR with int32 indices); returns
+        (iterations, relative residual)."""
+        fresh = self.levels is None or self.levels[0]["A"][0].size != A.shape[0] + 1
+        if fresh:
             self._build(A)
-            fresh = True
-        else:
-            self.levels[0].set_operator(A)
-            fresh = False
-        it, res = self._pcg(A, b, x, rtol, max_iterations)
+        ops, P, R, weights, bs, xs, rs = self._lists()
+        ops[0] = (A.indptr, A.indices, A.data)
+        weights[0] = self.levels[0]["omega"] / _diagonal(A.indptr, A.indices, A.data)
+        it, res = _pcg(ops, P, R, weights, self.coarse_inverse, self.sweeps, bs, xs, rs, b, x, rtol, max_iterations)
         if fresh:
             self.iterations_after_build = it
-        elif it > 2 * max(self.iterations_after_build, 5):
+        elif it > self.rebuild_factor * max(self.iterations_after_build, 5):
             self.levels = None  # rebuild at the next solve
-        return it, res
+        return int(it), float(res)

@@ -11,17 +11,24 @@ from isph.build import build
 from isph.scene import load_scene
 
 
-def measure(scene, steps):
-    """Seconds per step of each stage, after one untimed step (which compiles or loads the JIT cache)."""
+def measure(scene, steps=None):
+    """Seconds per step of each stage over ``steps`` steps (default: the whole run to t_end), after
+    two untimed steps, which compile or load the JIT cache (the second step is the first to
+    re-evaluate a neighbour list). The whole run is the default because the pressure solve gets
+    harder as the wave develops (rigid scene, dr = 0.01 m: 9 iterations over the first 150 steps,
+    16 over the run)."""
+    dt = scene.numerics.dt or scene.numerics.dt_max
+    steps = steps or max(1, round(scene.numerics.t_end / dt) - 2)
     t0 = time.perf_counter()
     state, stepper = build(scene)
-    stepper.step(scene.numerics.dt or scene.numerics.dt_max)
+    for _ in range(2):
+        stepper.step(dt)
     first = time.perf_counter() - t0
     stepper.seconds = dict.fromkeys(stepper.seconds, 0.0)
     iterations = []
     t0 = time.perf_counter()
     for _ in range(steps):
-        stepper.step(scene.numerics.dt or scene.numerics.dt_max)
+        stepper.step(dt)
         iterations.append(state.ppe.iterations)
     wall = time.perf_counter() - t0
     n = state.particles.n
@@ -35,7 +42,7 @@ def main(args):
     rows = []
     for solver in args.solver:
         for dr in args.dr:
-            scene = load_scene(args.scene, [f"numerics.dr={dr}", f"numerics.solver='{solver}'"])
+            scene = load_scene(args.scene, [*args.set, f"numerics.dr={dr}", f"numerics.solver='{solver}'"])
             row = measure(scene, args.steps)
             rows.append(row)
             if scene.porous:
@@ -44,9 +51,9 @@ def main(args):
                 print(f"    same particles without the porous physics: {1e3 * bare['seconds_per_step']:.2f} "
                       f"ms/step; the porous physics costs {100 * (row['seconds_per_step'] / bare['seconds_per_step'] - 1):+.1f} %")
             stages = ", ".join(f"{k} {1e3 * v:.2f}" for k, v in row["stage_seconds_per_step"].items())
-            print(f"dr={dr:<7g} solver={solver:<6} N={row['particles']:<6} "
+            print(f"dr={dr:<7g} solver={solver:<6} N={row['particles']:<6} {row['steps']} steps "
                   f"{1e3 * row['seconds_per_step']:7.2f} ms/step  {row['particle_steps_per_second']:.3g} "
-                  f"particle-steps/s  PPE its {row['ppe_iterations_mean']:.0f}  first step (JIT) "
+                  f"particle-steps/s  PPE its {row['ppe_iterations_mean']:.0f}  first two steps (JIT) "
                   f"{row['first_step_seconds']:.1f} s\n    ms/step: {stages}", flush=True)
         if len({r["particles"] for r in rows if r["solver"] == solver}) > 1:
             sel = [r for r in rows if r["solver"] == solver]

@@ -28,7 +28,7 @@ def stages_for(scene):
 
 def build(scene):
     """Particles and stepper for ``scene``."""
-    h, kernel, _ = discretisation(scene)
+    h, kernel, _, _ = discretisation(scene)
     state = make_state(scene, build_particles(scene, h, kernel))
     if scene.porous:
         state.work.update(porous.porous_work(scene))

@@ -82,14 +82,18 @@ def cmd_bench(args):
     return bench(args)
 
 
+def _add_set(parser):
+    parser.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                        help="override a scene value (repeatable), e.g. numerics.dr=0.005")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="isph", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run a scene and write a NetCDF file")
     run.add_argument("scene", help="scene file (TOML)")
     run.add_argument("-o", "--output", required=True, help="NetCDF file to write")
-    run.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
-                     help="override a scene value (repeatable), e.g. numerics.dr=0.005")
+    _add_set(run)
     run.add_argument("--resume", action="store_true",
                      help="carry on a killed run from its checkpoint (<output>.checkpoint)")
     run.add_argument("--checkpoint-every", type=float, default=60.0, metavar="SECONDS",
@@ -101,9 +105,10 @@ def main(argv=None):
     bench = sub.add_parser("bench", help="particle-steps per second and time per stage")
     bench.add_argument("--scene", default=str(Path(__file__).parent.parent / "data/scenes/solitary_rigid.toml"))
     bench.add_argument("--dr", type=float, nargs="+", default=[0.02, 0.01, 0.005])
-    bench.add_argument("--steps", type=int, default=100)
+    bench.add_argument("--steps", type=int, default=None, help="steps to time (default: the whole run to t_end)")
     bench.add_argument("--solver", nargs="+", default=["amg"], choices=["amg", "cg", "direct"])
     bench.add_argument("--json", help="also write the figures to this JSON file")
+    _add_set(bench)
     bench.set_defaults(func=cmd_bench)
     args = parser.parse_args(argv)
     try:

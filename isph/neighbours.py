@@ -1,9 +1,15 @@
-"""Neighbour search: a cell linked list with square cells of side 2h (the paper's Fig. 1).
+"""Neighbour search: a cell linked list (the paper's Fig. 1), with a Verlet skin.
 
-The cell list is a counting sort of the particles by cell, rebuilt every call in O(N). The pairs
-are stored row by row (CSR): the neighbours of particle i are ``nbr[ptr[i]:ptr[i+1]]``, in a fixed
-order (cells row by row, then particle index), with the kernel W_ij, its gradient ∇_i W_ij and the
-Laplacian factor F_ij = r_ij·∇_i W_ij / (|r_ij|² + η²) of (9) and (11), η = 0.1 h.
+The cell list is a counting sort of the particles by cell, rebuilt every search in O(N); the
+cells are squares of side 2h + skin, so the 3 × 3 cells around a particle hold every particle
+within the search radius 2h + skin. The pairs are stored row by row (CSR): the neighbours of
+particle i are ``nbr[ptr[i]:ptr[i+1]]``, in a fixed order (cells row by row, then particle index),
+with the kernel W_ij, its gradient ∇_i W_ij and the Laplacian factor
+F_ij = r_ij·∇_i W_ij / (|r_ij|² + η²) of (9) and (11), η = 0.1 h; all three are exactly zero for
+the pairs between 2h and 2h + skin, so sums over the list are sums over |r_ij| < 2h.
+
+The skin lets a list found at one configuration serve a later one (`refresh_pairs`): as long as
+no particle has moved more than skin/2 since the search, every pair now closer than 2h is in it.
 """
 
 from dataclasses import dataclass
@@ -16,7 +22,9 @@ from isph.kernels import kernel_derivative, kernel_value
 
 @dataclass
 class Pairs:
-    """Neighbour pairs (i, j ≠ i, |r_ij| < 2h) of one particle configuration, in CSR order."""
+    """Neighbour pairs (i, j ≠ i, |r_ij| < 2h + skin at the search) in CSR order, with the
+    kernel terms; ``x``, ``y`` are the positions of the search (kept, so that a later step can
+    tell how far the particles have moved since)."""
 
     ptr: np.ndarray
     nbr: np.ndarray
@@ -24,11 +32,14 @@ class Pairs:
     gx: np.ndarray
     gy: np.ndarray
     f: np.ndarray
+    x: np.ndarray = None
+    y: np.ndarray = None
+    skin: float = 0.0
 
 
 @dataclass(frozen=True)
 class Grid:
-    """The box the cells tile: lower-left corner, cell side (2h) and cell counts."""
+    """The box the cells tile: lower-left corner, cell side and cell counts."""
 
     x0: float
     y0: float
@@ -37,8 +48,7 @@ class Grid:
     ny: int
 
     @classmethod
-    def covering(cls, xmin, ymin, xmax, ymax, h):
-        side = 2.0 * h
+    def covering(cls, xmin, ymin, xmax, ymax, side):
         return cls(xmin, ymin, side, int(np.ceil((xmax - xmin) / side)) + 1,
                    int(np.ceil((ymax - ymin) / side)) + 1)
 
@@ -46,6 +56,16 @@ class Grid:
         """Mask of the particles inside the box the cells cover."""
         return ((x >= self.x0) & (y >= self.y0) & (x < self.x0 + self.nx * self.side)
                 & (y < self.y0 + self.ny * self.side))
+
+
+@jit
+def _kernel_terms(kernel, h, eta2, dx, dy, r2, k, w, gx, gy, f):
+    r = np.sqrt(r2)
+    dwdr = kernel_derivative(kernel, r, h)
+    w[k] = kernel_value(kernel, r, h)
+    gx[k] = dwdr * dx / r
+    gy[k] = dwdr * dy / r
+    f[k] = dwdr * r / (r2 + eta2)
 
 
 @jit
@@ -69,14 +89,13 @@ def _cell_sort(x, y, x0, y0, side, nx, ny):
 
 
 @pjit
-def _pairs(x, y, h, kernel, nx, ny, start, order, cell):
-    n = x.size
-    reach2 = 4.0 * h * h
-    eta2 = (0.1 * h) ** 2
+def _count(x, y, rows, reach, nx, ny, start, order, cell):
+    """Row pointer of the pairs closer than ``reach`` of particles 0..rows-1."""
+    reach2 = reach * reach
     xs = x[order]  # coordinates in cell order: the inner loops read memory in sequence
     ys = y[order]
-    count = np.zeros(n + 1, np.int64)
-    for i in prange(n):
+    count = np.zeros(rows + 1, np.int64)
+    for i in prange(rows):
         cx, cy = cell[i] % nx, cell[i] // nx
         k = 0
         for by in range(max(cy - 1, 0), min(cy + 2, ny)):
@@ -86,14 +105,17 @@ def _pairs(x, y, h, kernel, nx, ny, start, order, cell):
                     if (x[i] - xs[s]) ** 2 + (y[i] - ys[s]) ** 2 < reach2 and order[s] != i:
                         k += 1
         count[i + 1] = k
-    ptr = np.cumsum(count)
-    m = ptr[n]
-    nbr = np.empty(m, np.int64)
-    w = np.empty(m)
-    gx = np.empty(m)
-    gy = np.empty(m)
-    f = np.empty(m)
-    for i in prange(n):
+    return np.cumsum(count)
+
+
+@pjit
+def _fill(x, y, reach, h, kernel, nx, ny, start, order, cell, ptr, nbr, w, gx, gy, f):
+    """The pairs of each row, in cell order, with W, ∇W and F (module docstring)."""
+    reach2 = reach * reach
+    eta2 = (0.1 * h) ** 2
+    xs = x[order]
+    ys = y[order]
+    for i in prange(ptr.size - 1):
         cx, cy = cell[i] % nx, cell[i] // nx
         k = ptr[i]
         for by in range(max(cy - 1, 0), min(cy + 2, ny)):
@@ -104,19 +126,60 @@ def _pairs(x, y, h, kernel, nx, ny, start, order, cell):
                     dy = y[i] - ys[s]
                     r2 = dx * dx + dy * dy
                     if r2 < reach2 and order[s] != i:
-                        j = order[s]
-                        r = np.sqrt(r2)
-                        dwdr = kernel_derivative(kernel, r, h)
-                        nbr[k] = j
-                        w[k] = kernel_value(kernel, r, h)
-                        gx[k] = dwdr * dx / r
-                        gy[k] = dwdr * dy / r
-                        f[k] = dwdr * r / (r2 + eta2)
+                        nbr[k] = order[s]
+                        _kernel_terms(kernel, h, eta2, dx, dy, r2, k, w, gx, gy, f)
                         k += 1
-    return ptr, nbr, w, gx, gy, f
 
 
-def find_pairs(x, y, h, kernel, grid):
-    """All pairs closer than 2h. Every particle must lie inside ``grid`` (checked by the caller)."""
+@pjit
+def _refresh(x, y, h, kernel, ptr, nbr, w, gx, gy, f):
+    eta2 = (0.1 * h) ** 2
+    for i in prange(ptr.size - 1):
+        for k in range(ptr[i], ptr[i + 1]):
+            j = nbr[k]
+            dx = x[i] - x[j]
+            dy = y[i] - y[j]
+            _kernel_terms(kernel, h, eta2, dx, dy, dx * dx + dy * dy, k, w, gx, gy, f)
+
+
+class PairBuffers:
+    """Arrays the pairs are written into, kept from one search to the next and grown when a
+    search needs more room: fresh arrays at every search cost their page faults (measured at
+    dr = 0.01 m: median search 2.66 ms with fresh arrays against 1.58 ms with reused memory)."""
+
+    def __init__(self):
+        self.nbr = np.empty(0, np.int64)
+        self.values = np.empty((4, 0))
+
+    def take(self, m):
+        if self.nbr.size < m:
+            self.nbr = np.empty(int(1.2 * m), np.int64)
+            self.values = np.empty((4, int(1.2 * m)))
+        w, gx, gy, f = self.values[:, :m]
+        return self.nbr[:m], w, gx, gy, f
+
+
+def find_pairs(x, y, h, kernel, grid, rows=None, buffers=None, skin=0.0):
+    """The pairs closer than 2h + skin of particles 0..rows-1 (default: all) with any particle,
+    written into ``buffers`` (a `PairBuffers`; by default fresh arrays). Every particle must lie
+    inside ``grid`` (checked by the caller), whose cells are at least 2h + skin wide."""
+    reach = 2.0 * h + skin
+    if grid.side < reach:
+        raise ValueError(f"cells of side {grid.side} m are narrower than the search radius {reach} m")
     start, order, cell = _cell_sort(x, y, grid.x0, grid.y0, grid.side, grid.nx, grid.ny)
-    return Pairs(*_pairs(x, y, h, kernel, grid.nx, grid.ny, start, order, cell))
+    rows = x.size if rows is None else rows
+    ptr = _count(x, y, rows, reach, grid.nx, grid.ny, start, order, cell)
+    arrays = (buffers or PairBuffers()).take(int(ptr[-1]))
+    _fill(x, y, reach, h, kernel, grid.nx, grid.ny, start, order, cell, ptr, *arrays)
+    return Pairs(ptr, *arrays, x=x.copy(), y=y.copy(), skin=skin)
+
+
+def refresh_pairs(pairs, x, y, h, kernel):
+    """``pairs`` re-evaluated at the positions x, y, in place, when no particle has moved more
+    than skin/2 since the search (then it holds every pair now closer than 2h); returns whether
+    it could. The search positions stay the reference, however often a list is refreshed."""
+    moved = np.sqrt(np.max((x - pairs.x) ** 2 + (y - pairs.y) ** 2))
+    if pairs.skin == 0.0 or 2.0 * moved >= pairs.skin:
+        return False
+    _refresh(x, y, h, kernel, pairs.ptr, pairs.nbr, pairs.w, pairs.gx, pairs.gy, pairs.f)
+    return True

@@ -22,7 +22,8 @@ from isph.sparse import csr_matvec
 
 @pjit
 def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
-    """CSR arrays (indptr, indices, data) and right-hand side of the symmetric PPE.
+    """CSR arrays (indptr, indices: int32; data; the diagonal first in each row) and right-hand
+    side of the symmetric PPE.
 
     Source: α (ρ0 − ρ*)/(ρ* Δt²) + (1 − α) ∇·u*/Δt; α = 1 is (11), α < 1 blends in the
     velocity-divergence source of Cummins & Rudman (1999) (Asai et al. 2012 use α ≈ 0.01),
@@ -34,11 +35,11 @@ def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
         if not surface[i]:
             for k in range(ptr[i], ptr[i + 1]):
                 j = nbr[k]
-                if j < n and not surface[j]:
+                if j < n and not surface[j] and f[k] != 0.0:  # f = 0: a skin pair (isph.neighbours)
                     c += 1
         count[i + 1] = c
-    indptr = np.cumsum(count)
-    indices = np.empty(indptr[n], np.int64)
+    indptr = np.cumsum(count).astype(np.int32)
+    indices = np.empty(indptr[n], np.int32)
     data = np.empty(indptr[n])
     b = np.zeros(n)
     for i in prange(n):
@@ -53,7 +54,7 @@ def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
         for k in range(ptr[i], ptr[i + 1]):
             j = nbr[k]
             div -= m[j] * ((us[i] - us[j]) * gx[k] + (vs[i] - vs[j]) * gy[k])
-            if j < n:
+            if j < n and f[k] != 0.0:
                 kij = -8.0 * m[i] * m[j] * f[k] / (rho[i] + rho[j]) ** 2
                 diag += kij
                 if not surface[j]:

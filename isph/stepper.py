@@ -15,7 +15,7 @@ import numpy as np
 
 from isph import operators
 from isph.kernels import KERNELS, kernel_value
-from isph.neighbours import Grid, find_pairs
+from isph.neighbours import Grid, PairBuffers, find_pairs, refresh_pairs
 from isph.particles import DUMMY, FLUID
 from isph.pressure import PressureSolver
 
@@ -33,6 +33,7 @@ class State:
     h: float
     kernel: int
     grid: Grid
+    skin: float  # Verlet skin of the neighbour lists (isph.neighbours)
     t: float = 0.0
     step: int = 0
     dt: float = 0.0
@@ -44,6 +45,8 @@ class State:
     surface: np.ndarray = None
     ppe: object = None
     work: dict = field(default_factory=dict)
+    buffers_now: PairBuffers = field(default_factory=PairBuffers)  # memory of the two searches
+    buffers_predicted: PairBuffers = field(default_factory=PairBuffers)
 
     @property
     def n_fluid(self):
@@ -55,8 +58,12 @@ class State:
 
 
 def neighbours_now(s):
-    """Pairs at r_t, for the predictor."""
-    s.pairs = find_pairs(s.particles.x, s.particles.y, s.h, s.kernel, s.grid)
+    """Pairs of the fluid particles at r_t, for the predictor: the list of the last step's search
+    at r*, re-evaluated at r_t (the corrector moves a particle by Δt²|a_p − a*|/2 from r*, far
+    inside the skin), or a new search when some particle has moved more than skin/2."""
+    P = s.particles
+    if s.pairs is None or not refresh_pairs(s.pairs, P.x, P.y, s.h, s.kernel):
+        s.pairs = find_pairs(P.x, P.y, s.h, s.kernel, s.grid, s.n_fluid, s.buffers_now, s.skin)
 
 
 def predictor(s):
@@ -79,9 +86,10 @@ def drift(s):
 
 
 def neighbours_predicted(s):
-    """Pairs at r*, for the density, the pressure solve and the corrector."""
+    """Pairs of the fluid and wall particles at r*, for the density, the pressure solve and the
+    corrector (the dummies need none: their pressure is mirrored)."""
     _inside_or_fail(s, s.xs, s.ys, "predicted position", margin=-s.scene.numerics.dr)
-    s.pairs = find_pairs(s.xs, s.ys, s.h, s.kernel, s.grid)
+    s.pairs = find_pairs(s.xs, s.ys, s.h, s.kernel, s.grid, s.n_rows, s.buffers_predicted, s.skin)
 
 
 def density_and_surface(s):
@@ -182,17 +190,23 @@ class Stepper:
         s.step += 1
 
 
+SKIN = 0.1  # Verlet skin / h: 5 % more pairs in each list, one search per step instead of two
+
+
 def discretisation(scene):
-    """Smoothing length h = (h/dr)·dr, kernel id, and the cell grid over the tank and its walls."""
+    """Smoothing length h = (h/dr)·dr, kernel id, the Verlet skin and the cell grid (cells of
+    side 2h + skin) over the tank and its walls."""
     n = scene.numerics
     h = n.h_over_dr * n.dr
+    skin = SKIN * h
     L, H = scene.tank.length, scene.tank.height
-    return h, KERNELS[n.kernel], Grid.covering(-4 * n.dr, -4 * n.dr, L + 4 * n.dr, H + 4 * n.dr, h)
+    grid = Grid.covering(-4 * n.dr, -4 * n.dr, L + 4 * n.dr, H + 4 * n.dr, 2 * h + skin)
+    return h, KERNELS[n.kernel], skin, grid
 
 
 def make_state(scene, particles):
     """The shared state of a run: discretisation, work arrays, bounds."""
-    h, kernel, grid = discretisation(scene)
+    h, kernel, skin, grid = discretisation(scene)
     P = particles
     max_speed = scene.numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * scene.tank.height)
     work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
@@ -200,4 +214,4 @@ def make_state(scene, particles):
             "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed, "wall_contacts": 0,
             "pressure_solver": PressureSolver(scene.numerics.solver, scene.numerics.tolerance,
                                               scene.numerics.max_iterations)}
-    return State(particles=P, scene=scene, h=h, kernel=kernel, grid=grid, work=work)
+    return State(particles=P, scene=scene, h=h, kernel=kernel, grid=grid, skin=skin, work=work)

@@ -17,7 +17,7 @@ H = 1.3 * DR
 def lattice(n=40):
     X, Y = np.meshgrid((np.arange(n) + 0.5) * DR, (np.arange(n) + 0.5) * DR, indexing="ij")
     x, y = X.ravel(), Y.ravel()
-    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, n * DR + 0.05, n * DR + 0.05, H))
+    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, n * DR + 0.05, n * DR + 0.05, 2 * H))
     m = np.full(x.size, lattice_mass(RHO0, DR, H, 0))
     inner = (x > 0.1) & (x < n * DR - 0.1) & (y > 0.1) & (y < n * DR - 0.1)
     return x, y, pairs, m, inner
