@@ -7,9 +7,10 @@ smooths with the current matrix on the finest level (weighted Jacobi, one sweep 
 after) and corrects with the stored coarse levels. The hierarchy is rebuilt (about 30 ms at
 dr = 0.01 m) when a solve needs more than 1.5 times the iterations it needed right after the last
 build. Both choices are the fastest measured over the whole rigid validation run at dr = 0.01 m
-(rtol 1e-5, 2 threads; ms per step, mean PPE iterations, builds): rebuild at 2× with one sweep
-17.1 ms, 20.0, 2; at 1.5× with one sweep 14.8 ms, 16.1, 10; at 1.5× with two sweeps 15.8 ms,
-11.6, 5; at 1.25× with one sweep 15.1 ms, 14.4, 56.
+(2 threads; ms per step, mean PPE iterations, builds): at rtol 1e-5, rebuild at 2× with one
+sweep 17.1 ms, 20.0, 2; at 1.5× with one sweep 14.8 ms, 16.1, 10; at 1.5× with two sweeps
+15.8 ms, 11.6, 5; at 1.25× with one sweep 15.1 ms, 14.4, 56; at rtol 1e-6 (the default), 1.5×
+with one sweep 16.7 ms, 19.6, 6; with two 17.7 ms, 13.7, 6.
 
 The whole solve (CG and its V-cycles) is one compiled function over the levels' CSR arrays, held
 in typed lists; the lists are rebuilt from the plain arrays after unpickling (checkpoints).

@@ -93,7 +93,7 @@ class Numerics:
     drag: str = _spec("integration of the porous friction over a step", "exact",
                       choices=("exact", "explicit"))
     solver: str = _spec("pressure solver", "amg", choices=("amg", "cg", "direct"))
-    tolerance: float = _spec("relative residual of the pressure solve", 1e-5, gt=0.0, le=0.01)
+    tolerance: float = _spec("relative residual of the pressure solve", 1e-6, gt=0.0, le=0.01)
     max_iterations: int = _spec("iterations allowed to the pressure solve", 2000, ge=1)
     max_speed: float = _spec("speed that stops the run as unstable (m/s); 0: 10√(g·tank.height)", 0.0, ge=0.0)
 
