@@ -59,7 +59,8 @@ sweeps:
     cases: [solitary_rigid]
     key: numerics.t_end
     values: [10.0]
-    overrides: ["numerics.dr=0.02", "output.times=[1.0, 5.0, 10.0]", "output.interval=0.05"]
+    overrides: ["numerics.dr=0.02", "output.interval=0.05",     # fields every 0.5 s: the level record
+                "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
   # Remedies: each default against its alternative, both beds (dr = 0.02 m)
   ppe_source:                # α of the PPE source; 1 is the paper's (11), 0 the divergence source
     cases: [solitary_rigid, solitary_porous]

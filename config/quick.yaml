@@ -46,3 +46,8 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.wall_contact
     values: ["true", "false"]
+  long_run:
+    cases: [solitary_rigid]
+    key: numerics.t_end
+    values: [2.0]
+    overrides: ["output.interval=0.05", "output.times=[0.5, 1, 1.5, 2]"]

@@ -52,6 +52,20 @@ def profile_rms(ds, t):
     return float(np.sqrt(np.mean((eta[inside] - ref[inside]) ** 2)) / a)
 
 
+def water_level(ds, settle=1.0):
+    """The still-water level's record: the mean surface elevation η over the profile's stations
+    that have water (over a wet tank, (1/L)∫η dx) at each field output time, and its drift, the
+    slope of a straight line through the outputs from ``settle`` seconds on (the first second
+    holds the surface particles' settling from the lattice). Mass is exact in SPH; this says what
+    the particles' spacing does to the water they stand for."""
+    times = ds["time"].values
+    level = np.array([np.nanmean(profile(ds, t)[1]) for t in times])
+    late = times >= settle - 1e-9
+    slope = float(np.polyfit(times[late], level[late], 1)[0]) if np.count_nonzero(late) >= 2 else np.nan
+    return {"time": times.tolist(), "mean_eta": level.tolist(), "settle": settle,
+            "drift_per_second": slope}
+
+
 def crest_history(ds, window=VALIDATION_WINDOW):
     """Sample times, crest heights and positions inside ``window``."""
     t = ds["sample_time"].values

@@ -2,7 +2,7 @@
 
 import json
 
-from isph.analysis import open_result, porous_validation, rigid_validation
+from isph.analysis import open_result, porous_validation, rigid_validation, water_level
 
 
 def summarise(path, rigid_path=None):
@@ -14,7 +14,8 @@ def summarise(path, rigid_path=None):
            "particle_steps": int(at.get("particle_steps", 0)),
            "courant_max": float(at.get("courant_max", 0.0)),
            "courant_violations": int(at.get("courant_violations", 0)),
-           "wall_contacts": int(ds["wall_contacts"].values.sum())}
+           "wall_contacts": int(ds["wall_contacts"].values.sum()),
+           "water_level": water_level(ds)}
     if at["status"] == "complete" and sc["initial"]["kind"] == "solitary":
         out["rigid"] = rigid_validation(ds)
         if sc["porous"]:
