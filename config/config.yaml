@@ -61,6 +61,16 @@ sweeps:
     values: [10.0]
     overrides: ["numerics.dr=0.02", "output.interval=0.05",     # fields every 0.5 s: the level record
                 "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
+  long_run_tolerance:        # the long run at two neighbouring settings: how robust is it?
+    cases: [solitary_rigid]
+    key: numerics.tolerance
+    values: [1.0e-5]
+    overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05", "output.times=[1, 5, 10]"]
+  long_run_adaptive:
+    cases: [solitary_rigid]
+    key: numerics.dt
+    values: [0]
+    overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05", "output.times=[1, 5, 10]"]
   # Remedies: each default against its alternative, both beds (dr = 0.02 m)
   ppe_source:                # α of the PPE source; 1 is the paper's (11), 0 the divergence source
     cases: [solitary_rigid, solitary_porous]
