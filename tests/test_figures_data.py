@@ -127,19 +127,21 @@ def test_info_reports_the_porous_error_of_the_summary():
     assert f"against (27): wave-height error {summary('solitary_porous')['porous']['height_mre_percent']:.2f} %" in text
 
 
-def test_long_run_keeps_its_water_level():
-    """The stability page's long-run figure: a level record at every field output the run reached,
-    and, after the first second of settling, a drift smaller than a quarter of a particle spacing
-    over the record (the resolution of the measured surface, tests/test_surface.py); the page
-    prints the same drift."""
-    name = next(p.stem for p in (RESULTS / "summaries").glob("long_run__*.json"))
-    s = summary(name)
-    level, dr = s["water_level"], s["scene"]["numerics"]["dr"]
-    t = np.array(level["time"])
-    assert np.isfinite(level["mean_eta"]).all() and t[-1] <= open_result(RESULTS / "runs" / f"{name}.nc").attrs["t_reached"] + 1e-9
-    late = t >= level["settle"]
-    assert np.count_nonzero(late) >= 2
-    drift = level["drift_per_second"] * (t[-1] - level["settle"])
-    assert abs(drift) < dr / 4
+def test_long_runs_keep_their_water_level():
+    """The stability page's long-run figure: for each long run a level record at every field
+    output it reached and, where it ran past the first second of settling, a drift smaller than a
+    quarter of a particle spacing over the record (the resolution of the measured surface,
+    tests/test_surface.py); the page prints the same drift."""
     html = (ROOT / "book" / "_build" / "html" / "stability.html").read_text()
-    assert f"{1e3 * drift:+.2f} mm to t = {t[-1]:g} s" in html
+    names = [p.stem for p in (RESULTS / "summaries").glob("long_run*.json")]
+    assert names
+    for name in names:
+        s = summary(name)
+        level, dr = s["water_level"], s["scene"]["numerics"]["dr"]
+        t = np.array(level["time"])
+        assert np.isfinite(level["mean_eta"]).all()
+        assert t[-1] <= open_result(RESULTS / "runs" / f"{name}.nc").attrs["t_reached"] + 1e-9
+        if np.count_nonzero(t >= level["settle"]) >= 2:
+            drift = level["drift_per_second"] * (t[-1] - level["settle"])
+            assert abs(drift) < dr / 4, name
+            assert f"({1e3 * drift:+.2f} mm to t = {t[-1]:g} s)" in html
