@@ -13,16 +13,28 @@ sweep 17.1 ms, 20.0, 2; at 1.5× with one sweep 14.8 ms, 16.1, 10; at 1.5× with
 with one sweep 16.7 ms, 19.6, 6; with two 17.7 ms, 13.7, 6.
 
 The whole solve (CG and its V-cycles) is one compiled function over the levels' CSR arrays, held
-in typed lists; the lists are rebuilt from the plain arrays after unpickling (checkpoints).
+in typed lists; the lists are rebuilt from the plain arrays after unpickling (checkpoints). The
+same function with a single level is the Jacobi-preconditioned CG (`pcg_jacobi`).
 """
 
 import numpy as np
 import pyamg
 import scipy.sparse as sp
+from numba import typeof
 from numba.typed import List
 
 from isph.jit import pjit, prange
 from isph.sparse import csr_matvec
+
+
+@pjit
+def _residual(indptr, indices, data, b, x, r):
+    """r = b − A x."""
+    for i in prange(b.size):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * x[indices[k]]
+        r[i] = b[i] - s
 
 
 @pjit
@@ -34,23 +46,9 @@ def _jacobi(indptr, indices, data, weight_over_diag, b, x, r, sweeps, start_from
             for i in prange(n):
                 x[i] = weight_over_diag[i] * b[i]
             continue
-        for i in prange(n):
-            s = 0.0
-            for k in range(indptr[i], indptr[i + 1]):
-                s += data[k] * x[indices[k]]
-            r[i] = b[i] - s
+        _residual(indptr, indices, data, b, x, r)
         for i in prange(n):
             x[i] += weight_over_diag[i] * r[i]
-
-
-@pjit
-def _residual(indptr, indices, data, b, x, r):
-    """r = b − A x."""
-    for i in prange(b.size):
-        s = 0.0
-        for k in range(indptr[i], indptr[i + 1]):
-            s += data[k] * x[indices[k]]
-        r[i] = b[i] - s
 
 
 @pjit
@@ -65,18 +63,24 @@ def _add_prolonged(indptr, indices, data, coarse, x):
 
 @pjit
 def _vcycle(A, P, R, weights, coarse_inverse, sweeps, b, x, r):
-    """x[0] = V-cycle applied to b[0]; A, P, R are lists of (indptr, indices, data) per level."""
+    """x[0] = V-cycle applied to b[0]; A, P, R are lists of (indptr, indices, data) per level. The
+    coarsest level is solved with its inverse, or, when none is given (an empty array), by
+    x = weights ∘ b: with a single level and weights 1/diag(A), Jacobi preconditioning."""
     last = len(b) - 1
     for lv in range(last):
         _jacobi(A[lv][0], A[lv][1], A[lv][2], weights[lv], b[lv], x[lv], r[lv], sweeps, True)
         _residual(A[lv][0], A[lv][1], A[lv][2], b[lv], x[lv], r[lv])
         csr_matvec(R[lv][0], R[lv][1], R[lv][2], r[lv], b[lv + 1])
     bc, xc = b[last], x[last]
+    exact = coarse_inverse.shape[0] == xc.size
     for i in prange(xc.size):
-        s = 0.0
-        for j in range(bc.size):
-            s += coarse_inverse[i, j] * bc[j]
-        xc[i] = s
+        if exact:
+            s = 0.0
+            for j in range(bc.size):
+                s += coarse_inverse[i, j] * bc[j]
+            xc[i] = s
+        else:
+            xc[i] = weights[last][i] * bc[i]
     for lv in range(last - 1, -1, -1):
         _add_prolonged(P[lv][0], P[lv][1], P[lv][2], x[lv + 1], x[lv])
         _jacobi(A[lv][0], A[lv][1], A[lv][2], weights[lv], b[lv], x[lv], r[lv], sweeps, False)
@@ -85,7 +89,7 @@ def _vcycle(A, P, R, weights, coarse_inverse, sweeps, b, x, r):
 @pjit
 def _pcg(A, P, R, weights, coarse_inverse, sweeps, b, x, r, rhs, sol, rtol, max_iterations):
     """CG on A[0] sol = rhs from the guess in sol (updated in place), preconditioned by one
-    V-cycle; returns (iterations, relative residual ‖rhs − A sol‖/‖rhs‖)."""
+    V-cycle (`_vcycle`); returns (iterations, relative residual ‖rhs − A sol‖/‖rhs‖)."""
     n = rhs.size
     ip, ix, data = A[0]
     res = np.empty(n)
@@ -144,6 +148,20 @@ def _diagonal(indptr, indices, data):
 def _csr(M):
     M = M.tocsr()
     return (M.indptr.astype(np.int32), M.indices.astype(np.int32), M.data.astype(np.float64))
+
+
+def pcg_jacobi(A, b, x, rtol, max_iterations):
+    """CG with a Jacobi preconditioner on the CSR matrix A (int32 indices), warm-started from x
+    (updated in place): the compiled CG with a one-level hierarchy. Returns (iterations,
+    relative residual ‖b − Ax‖/‖b‖)."""
+    ops, weights, vectors = List(), List(), [List() for _ in range(3)]
+    ops.append((A.indptr, A.indices, A.data))
+    weights.append(1.0 / _diagonal(A.indptr, A.indices, A.data))
+    for v in vectors:
+        v.append(np.zeros(b.size))
+    none = List.empty_list(typeof(ops[0]))
+    it, res = _pcg(ops, none, none, weights, np.empty((0, 0)), 0, *vectors, b, x, rtol, max_iterations)
+    return int(it), float(res)
 
 
 class AMGSolver:

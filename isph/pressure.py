@@ -15,9 +15,8 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from isph.amg import AMGSolver
-from isph.jit import jit, pjit, prange
-from isph.sparse import csr_matvec
+from isph.amg import AMGSolver, pcg_jacobi
+from isph.jit import pjit, prange
 
 
 @pjit
@@ -67,60 +66,6 @@ def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
     return indptr, indices, data, b
 
 
-@jit
-def pcg_jacobi(indptr, indices, data, b, x, rtol, max_iterations):
-    """Conjugate gradients with a Jacobi preconditioner, warm-started from x (updated in place).
-
-    Returns (iterations, relative residual ‖b − Ax‖/‖b‖). The vector updates are fused loops, so
-    an iteration costs one sparse product and two passes over the vectors.
-    """
-    n = b.size
-    inv_diag = np.empty(n)
-    for i in range(n):
-        for k in range(indptr[i], indptr[i + 1]):
-            if indices[k] == i:
-                inv_diag[i] = 1.0 / data[k]
-    r = np.empty(n)
-    z = np.empty(n)
-    q = np.empty(n)
-    csr_matvec(indptr, indices, data, x, r)
-    bb = 0.0
-    rr = 0.0
-    rz = 0.0
-    for i in range(n):
-        r[i] = b[i] - r[i]
-        z[i] = r[i] * inv_diag[i]
-        bb += b[i] * b[i]
-        rr += r[i] * r[i]
-        rz += r[i] * z[i]
-    if bb == 0.0:
-        x[:] = 0.0
-        return 0, 0.0
-    d = z.copy()
-    it = 0
-    limit = rtol * rtol * bb
-    while rr > limit and it < max_iterations:
-        csr_matvec(indptr, indices, data, d, q)
-        dq = 0.0
-        for i in range(n):
-            dq += d[i] * q[i]
-        alpha = rz / dq
-        rr = 0.0
-        rz_new = 0.0
-        for i in range(n):
-            x[i] += alpha * d[i]
-            r[i] -= alpha * q[i]
-            z[i] = r[i] * inv_diag[i]
-            rr += r[i] * r[i]
-            rz_new += r[i] * z[i]
-        beta = rz_new / rz
-        rz = rz_new
-        for i in range(n):
-            d[i] = z[i] + beta * d[i]
-        it += 1
-    return it, np.sqrt(rr / bb)
-
-
 @dataclass
 class SolveReport:
     iterations: int
@@ -146,14 +91,13 @@ class PressureSolver:
         t1 = time.perf_counter()
         x = p[:n]  # a view: the solvers update p in place
         x[surface[:n]] = 0.0
+        A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
         if self.method == "cg":
-            iterations, residual = pcg_jacobi(indptr, indices, data, b, x, self.rtol, self.max_iterations)
+            iterations, residual = pcg_jacobi(A, b, x, self.rtol, self.max_iterations)
+        elif self.method == "amg":
+            iterations, residual = self.amg.solve(A, b, x, self.rtol, self.max_iterations)
         else:
-            A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
-            if self.method == "amg":
-                iterations, residual = self.amg.solve(A, b, x, self.rtol, self.max_iterations)
-            else:
-                x[:] = spla.spsolve(A.tocsc(), b)
-                iterations = 1
-                residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
+            x[:] = spla.spsolve(A.tocsc(), b)
+            iterations = 1
+            residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
         return SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)
