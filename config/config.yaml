@@ -77,6 +77,12 @@ sweeps:
     values: [0]
     overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05",
                 "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
+  long_run_symmetric_gradient:  # the long run exactly as above, with the paper's symmetric gradient
+    cases: [solitary_rigid]
+    key: numerics.pressure_gradient
+    values: [symmetric]
+    overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05",
+                "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
   long_run_no_wall_contact:   # the long run exactly as above, without the wall_contact stage
     cases: [solitary_rigid]
     key: numerics.wall_contact
@@ -108,3 +114,12 @@ sweeps:
     key: numerics.surface_divergence
     values: [1.5, 0]
     overrides: ["numerics.dr=0.02"]
+  pressure_gradient:          # the kernel-corrected gradient against the paper's symmetric one
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.pressure_gradient
+    values: [corrected, symmetric]
+    overrides: ["numerics.dr=0.02"]
+  still_tank_gradient:        # the hydrostatic tank with the symmetric gradient
+    cases: [still_tank]
+    key: numerics.pressure_gradient
+    values: [symmetric]

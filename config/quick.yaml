@@ -50,6 +50,14 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.surface_divergence
     values: [1.5, 0]
+  pressure_gradient:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.pressure_gradient
+    values: [corrected, symmetric]
+  still_tank_gradient:
+    cases: [still_tank]
+    key: numerics.pressure_gradient
+    values: [symmetric]
   long_run:
     cases: [solitary_rigid]
     key: numerics.t_end

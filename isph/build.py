@@ -2,13 +2,15 @@
 
 from isph import porous
 from isph.particles import build_particles
-from isph.stepper import (RIGID_STAGES, Stepper, discretisation, make_state, predictor, pressure_solve,
-                           wall_contact)
+from isph.stepper import (RIGID_STAGES, Stepper, corrected_corrector, corrector, discretisation, make_state,
+                           predictor, pressure_solve, wall_contact)
 
 
 def stages_for(scene):
     """The stages a scene needs, in order; physics a scene does not declare is not in the list."""
     stages = [st for st in RIGID_STAGES if st is not wall_contact or scene.numerics.wall_contact]
+    if scene.numerics.pressure_gradient == "corrected":
+        stages[stages.index(corrector)] = corrected_corrector
     if not scene.porous:
         return stages
 

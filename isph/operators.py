@@ -64,6 +64,54 @@ def pressure_acceleration(n, m, rho, p, ptr, nbr, gx, gy, ax, ay):
         ay[i] = -sy
 
 
+@pjit
+def corrected_pressure_acceleration(n, m, rho, rho0, p, p_surface, close2, x, y, wet, ptr, nbr, gx, gy,
+                                    ax, ay):
+    """−(1/ρ0 ∇p)_i with the kernel-gradient correction of Bonet & Lok (1999), used in (10):
+    ∇p_i = L_i⁻ᵀ Σ_j V_j (p_j − p_i) ∇_i W_ij, L_i = Σ_j V_j (r_j − r_i) ⊗ ∇_i W_ij,
+    V_j = m_j/ρ_j, the sums over the ``wet`` neighbours. Exact for a linear pressure however truncated the
+    support: on a flat free surface, where L_i ≈ I/2, the uncorrected sum gives half of the
+    hydrostatic gradient. Where det L_i < 0.1 (1 inside the water, 1/4 on a flat surface: a particle
+    with few neighbours) the uncorrected sum is used. 1/ρ0, not 1/ρ*: ρ* of a surface particle is
+    its truncated kernel sum, not the density of the water it stands for.
+
+    This gradient puts no force between two particles at the same pressure, however close. Pairs
+    closer than √close2 also get the symmetric pair force of Shao & Lo (2003), measured from the
+    free-surface pressure, −m_j (p_i + p_j − 2 p_surface)/ρ0² ∇_i W_ij, which pushes them apart and
+    conserves their momentum (the aim of the dynamic stabilisation of Tsuruta et al. 2013)."""
+    for i in prange(n):
+        sx = 0.0
+        sy = 0.0
+        lxx = 0.0
+        lxy = 0.0
+        lyx = 0.0
+        lyy = 0.0
+        rx = 0.0
+        ry = 0.0
+        for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
+            j = np.uint32(nbr[k])
+            if wet[j]:
+                vj = m[j] / rho[j]
+                dp = vj * (p[j] - p[i])
+                dx = x[j] - x[i]
+                dy = y[j] - y[i]
+                sx += dp * gx[k]
+                sy += dp * gy[k]
+                lxx += vj * dx * gx[k]
+                lxy += vj * dx * gy[k]
+                lyx += vj * dy * gx[k]
+                lyy += vj * dy * gy[k]
+                if dx * dx + dy * dy < close2:
+                    c = m[j] * (p[i] + p[j] - 2.0 * p_surface)
+                    rx += c * gx[k]
+                    ry += c * gy[k]
+        det = lxx * lyy - lxy * lyx
+        if det > 0.1:
+            sx, sy = (lyy * sx - lyx * sy) / det, (lxx * sy - lxy * sx) / det
+        ax[i] = -sx / rho0 - rx / rho0**2
+        ay[i] = -sy / rho0 - ry / rho0**2
+
+
 def mirror_dummy_pressure(p, parent, y, rho0, g, first_dummy):
     """A dummy particle takes its wall particle's pressure plus the hydrostatic step between them."""
     d = np.arange(first_dummy, p.size)

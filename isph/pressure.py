@@ -83,13 +83,16 @@ class PressureSolver:
         self.method, self.rtol, self.max_iterations = method, rtol, max_iterations
         self.amg = AMGSolver() if method == "amg" else None
 
-    def solve(self, n, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p):
-        """Pressure for rows 0..n-1 into p[:n]; free-surface rows get exactly 0."""
+    def solve(self, n, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p, p_surface=0.0):
+        """Pressure for rows 0..n-1 into p[:n]; free-surface rows get exactly ``p_surface``. Each
+        row's off-diagonal entries plus its free-surface neighbours' sum to minus its diagonal, so
+        the solution with the surface at p_surface is the one with it at 0, plus p_surface."""
         t0 = time.perf_counter()
         indptr, indices, data, b = assemble(n, m, rho, rho0, dt, surface, pairs.ptr, pairs.nbr,
                                             pairs.f, pairs.gx, pairs.gy, us, vs, alpha)
         t1 = time.perf_counter()
         x = p[:n]  # a view: the solvers update p in place
+        x -= p_surface
         x[surface[:n]] = 0.0
         A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
         if self.method == "cg":
@@ -100,4 +103,5 @@ class PressureSolver:
             x[:] = spla.spsolve(A.tocsc(), b)
             iterations = 1
             residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
+        x += p_surface
         return SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)

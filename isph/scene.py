@@ -91,6 +91,9 @@ class Numerics:
                                       "(Lind et al. 2012); 0 turns the test off", 1.5, ge=0.0, lt=2.0)
     density_weight: float = _spec("α: PPE source α(ρ0 − ρ*)/(ρ*Δt²) + (1 − α)∇·u*/Δt; 1 is (11)", 0.1,
                                   ge=0.0, le=1.0)
+    pressure_gradient: str = _spec("the pressure gradient of (10): Shao & Lo's symmetric form, or the "
+                                   "kernel-corrected form over the wet particles (Bonet & Lok 1999)",
+                                   "corrected", choices=("symmetric", "corrected"))
     wall_contact: bool = _spec("hold fluid particles dr/4 inside the tank walls (the wall_contact stage)", True)
     drag: str = _spec("integration of the porous friction over a step", "exact",
                       choices=("exact", "explicit"))

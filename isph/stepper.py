@@ -111,10 +111,12 @@ def density_and_surface(s):
 
 
 def pressure_solve(s):
-    """(11), then the dummies mirror their wall particles' pressure."""
+    """(11), then the dummies mirror their wall particles' pressure. The free-surface particles
+    carry work["surface_pressure"] (`surface_pressure`)."""
     P, sc = s.particles, s.scene
     s.ppe = s.work["pressure_solver"].solve(s.n_rows, P.m, P.rho, sc.water.density, s.dt, s.surface,
-                                            s.pairs, s.us, s.vs, sc.numerics.density_weight, P.p)
+                                            s.pairs, s.us, s.vs, sc.numerics.density_weight, P.p,
+                                            s.work["surface_pressure"])
     if s.ppe.residual > max(sc.numerics.tolerance, 1e-12) * 10 or not np.isfinite(s.ppe.residual):
         raise Unstable(f"step {s.step}, t = {s.t:.4f} s: pressure solve did not converge "
                        f"(residual {s.ppe.residual:.3g} after {s.ppe.iterations} iterations)")
@@ -122,11 +124,43 @@ def pressure_solve(s):
 
 
 def corrector(s):
-    """(10) Δu** = −∇p/ρ* Δt, (12) u = u* + Δu**, (13) r = r_t + (u_{t+1} + u_t)/2 Δt."""
+    """(10) Δu** = −∇p/ρ* Δt with the symmetric gradient of Shao & Lo (2003), then (12), (13)."""
+    P = s.particles
+    operators.pressure_acceleration(s.n_fluid, P.m, P.rho, P.p, s.pairs.ptr, s.pairs.nbr, s.pairs.gx,
+                                    s.pairs.gy, s.work["ax"], s.work["ay"])
+    _advance(s)
+
+
+CLOSE_PAIR = 0.8  # / dr: pairs this close get the pair force of the symmetric gradient. Measured on
+# the 10 s long run (dr = 0.02 m): without it the run fails at 4.6 s, a particle thrown out of a
+# clump just under the surface; with 0.5, 0.6 or 0.8 it completes, and its adaptive-step variant
+# fails at 5.6 s with 0.5 and completes with 0.8. With 1.0 (every pair closer than the lattice
+# spacing) the hydrostatic tank moves at 0.36 m/s after 1 s; with 0.8 it is the same as without
+# the pair force (2.3 mm/s): its settled rows have no pair that close.
+
+
+def corrected_corrector(s):
+    """(10) with the kernel-corrected gradient (`operators.corrected_pressure_acceleration`) over
+    the fluid and the wet wall and dummy particles, then (12), (13). A wall particle that is free
+    surface by (20) stands for wall beside air: it and its dummies are left out, so that the
+    fluid at the waterline is not pushed by the p = 0 of dry wall above it (the hydrostatic tank's
+    top corners)."""
+    P, nf, nr, wet = s.particles, s.n_fluid, s.n_rows, s.work["wet"]
+    wet[nf:nr] = ~s.surface[nf:nr]
+    wet[nr:] = wet[P.parent[nr:]]
+    close = CLOSE_PAIR * s.scene.numerics.dr
+    operators.corrected_pressure_acceleration(nf, P.m, P.rho, s.scene.water.density, P.p,
+                                              s.work["surface_pressure"], close**2, s.xs, s.ys, wet,
+                                              s.pairs.ptr, s.pairs.nbr, s.pairs.gx, s.pairs.gy,
+                                              s.work["ax"], s.work["ay"])
+    _advance(s)
+
+
+def _advance(s):
+    """(12) u = u* + Δu**, (13) r = r_t + (u_{t+1} + u_t)/2 Δt, with the pressure acceleration in
+    work["ax"], work["ay"]."""
     P, nf = s.particles, s.n_fluid
     ax, ay = s.work["ax"], s.work["ay"]
-    operators.pressure_acceleration(nf, P.m, P.rho, P.p, s.pairs.ptr, s.pairs.nbr, s.pairs.gx,
-                                    s.pairs.gy, ax, ay)
     u_new = s.us[:nf] + ax[:nf] * s.dt
     v_new = s.vs[:nf] + ay[:nf] * s.dt
     P.x[:nf] += 0.5 * (u_new + P.u[:nf]) * s.dt
@@ -137,8 +171,8 @@ def corrector(s):
 
 def wall_contact(s):
     """Keep fluid particles at least dr/4 inside the tank walls, removing the velocity into the
-    wall. Near the free surface, wall and fluid particles both have p = 0 and the pressure alone
-    does not stop a particle from crossing the wall; the number of particles held back in each
+    wall. Near the free surface, wall and fluid particles both have the surface pressure and the
+    pressure alone does not stop a particle from crossing the wall; the number of particles held back in each
     step is recorded (``wall_contacts``), so how often this acts is part of the output."""
     P, nf, L = s.particles, s.n_fluid, s.scene.tank.length
     gap = 0.25 * s.scene.numerics.dr
@@ -214,6 +248,17 @@ def discretisation(scene):
     return h, KERNELS[n.kernel], skin, grid
 
 
+def surface_pressure(scene):
+    """Pressure on the free-surface particles: 0, as in the paper, for the symmetric gradient,
+    which pushes the surface particles out under any constant pressure; ρ0 g dr/2 for the
+    corrected gradient, which sees only pressure differences, so that p = 0 falls half a spacing
+    above the surface particles' centres, on the free surface itself (where `isph.surface` puts
+    it), and the bed pressure of still water is ρ0 g d, not ρ0 g (d − dr/2)."""
+    if scene.numerics.pressure_gradient == "symmetric":
+        return 0.0
+    return 0.5 * scene.water.density * scene.water.gravity * scene.numerics.dr
+
+
 def make_state(scene, particles):
     """The shared state of a run: discretisation, work arrays, bounds."""
     h, kernel, skin, grid = discretisation(scene)
@@ -223,6 +268,7 @@ def make_state(scene, particles):
     work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
             "n_fluid": n_fluid, "div_r": np.zeros(n_fluid),
             "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed, "wall_contacts": 0,
+            "wet": np.ones(P.n, bool), "surface_pressure": surface_pressure(scene),
             "pressure_solver": PressureSolver(scene.numerics.solver, scene.numerics.tolerance,
                                               scene.numerics.max_iterations)}
     return State(particles=P, scene=scene, h=h, kernel=kernel, grid=grid, skin=skin, work=work)

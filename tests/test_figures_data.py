@@ -154,3 +154,22 @@ def test_long_runs_keep_their_water_level():
             drift = level["drift_per_second"] * (t[-1] - level["settle"])
             assert abs(drift) < dr / 4, name
             assert f"({1e3 * drift:+.2f} mm to t = {t[-1]:g} s)" in html
+
+
+def test_hydrostatic_tank_figure():
+    """The stability page's hydrostatic-tank figure: each tank's speed record runs to its end, the
+    page prints its last value, and the default one, of which the page says it stays still, ends
+    under issue 2's bar of 1 % of √(g d) (its bed pressure is tested in tests/test_runs.py)."""
+    html = (ROOT / "book" / "_build" / "html" / "stability.html").read_text()
+    for label, name in [("corrected gradient (default)", "still_tank"),
+                        ("symmetric gradient", "still_tank_gradient__still_tank__symmetric")]:
+        ds = open_result(RESULTS / "runs" / f"{name}.nc")
+        sc = ds.attrs["scene"]
+        assert ds["max_speed"].attrs["units"] == "m s-1"
+        t = ds["sample_time"].values
+        assert t[-1] == pytest.approx(sc["numerics"]["t_end"])
+        speed = ds["max_speed"].values / np.sqrt(sc["water"]["gravity"] * sc["water"]["level"])
+        assert np.isfinite(speed).all()
+        assert f"{label}: max |u| / √(g d) {100 * speed[-1]:.2f} % at t = {t[-1]:.1f} s" in html
+        if name == "still_tank":
+            assert speed[-1] < 0.01

@@ -8,12 +8,15 @@ import scipy.sparse.linalg as spla
 from isph.amg import AMGSolver
 from isph.kernels import kernel_value
 from isph.neighbours import Grid, find_pairs
-from isph.operators import density, position_divergence, pressure_acceleration
+from isph.operators import (corrected_pressure_acceleration, density, position_divergence,
+                            pressure_acceleration)
 from isph.particles import lattice_mass
 from isph.pressure import PressureSolver, assemble
+from isph.stepper import CLOSE_PAIR
 
 DR, RHO0 = 0.01, 1000.0
 H = 1.3 * DR
+CLOSE2 = (CLOSE_PAIR * DR) ** 2  # the stepper's close-pair distance, squared
 
 
 def lattice(n=40):
@@ -47,6 +50,59 @@ def test_pressure_gradient_of_hydrostatic_field():
                           pairs.gx, pairs.gy, ax, ay)
     assert ay[inner] == pytest.approx(9.8, rel=0.015)
     assert np.abs(ax[inner]).max() < 1e-9
+
+
+def test_corrected_gradient_holds_the_free_surface_row_where_the_symmetric_one_gives_half():
+    """On the whole block, top row and corners included, the corrected −∇p/ρ0 of a linear
+    pressure is exact to round-off (it is first-order consistent); the symmetric form, with the
+    paper's p = 0 on the top row, gives that row, whose neighbours are all below or beside it,
+    about half of g (measured 0.51 g)."""
+    x, y, pairs, m, _ = lattice()
+    n = x.size
+    rho = np.empty(n)
+    density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
+    p = RHO0 * 9.8 * (0.4 - y)
+    ax, ay = np.zeros(n), np.zeros(n)
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, CLOSE2, x, y, np.ones(n, bool), pairs.ptr,
+                                    pairs.nbr, pairs.gx, pairs.gy, ax, ay)
+    assert ay == pytest.approx(9.8, rel=1e-9)
+    assert np.abs(ax).max() < 1e-9
+    top = (y > 0.39) & (np.abs(x - 0.2) < 0.1)
+    pressure_acceleration(n, m, np.full(n, RHO0), p - p[top][0], pairs.ptr, pairs.nbr, pairs.gx, pairs.gy,
+                          ax, ay)  # the paper's p = 0 on the top row
+    assert np.all((ay[top] > 0.3 * 9.8) & (ay[top] < 0.7 * 9.8))
+
+
+def test_corrected_gradient_leaves_out_the_particles_that_are_not_wet():
+    """A particle marked not wet is left out of its neighbours' sums, whatever its pressure."""
+    x, y, pairs, m, inner = lattice()
+    n = x.size
+    rho = np.full(n, RHO0)
+    wet = np.ones(n, bool)
+    wet[np.argmin(np.hypot(x - 0.2, y - 0.2))] = False
+    p = RHO0 * 9.8 * (0.4 - y)
+    p[~wet] = 1e6
+    ax, ay = np.zeros(n), np.zeros(n)
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, CLOSE2, x, y, wet, pairs.ptr, pairs.nbr,
+                                    pairs.gx, pairs.gy, ax, ay)
+    assert ay[wet] == pytest.approx(9.8, rel=1e-9)
+
+
+def test_corrected_gradient_pushes_a_close_pair_apart_and_keeps_its_momentum():
+    """Under a uniform pressure the corrected gradient is zero, and only the close pair (0.4 dr
+    apart) moves: apart, along the line between them, with equal and opposite accelerations."""
+    x, y, _, m, _ = lattice()
+    i = np.argmin(np.hypot(x - 0.2, y - 0.2))
+    x[i] += 0.6 * DR  # 0.4 dr from its neighbour on the right
+    j = np.argmin(np.hypot(x - (x[i] + 0.4 * DR), y - y[i]))
+    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
+    n = x.size
+    ax, ay = np.zeros(n), np.zeros(n)
+    corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, CLOSE2, x, y,
+                                    np.ones(n, bool), pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, ax, ay)
+    assert ax[i] < 0 < ax[j] and ax[i] == pytest.approx(-ax[j], rel=1e-12)
+    others = np.setdiff1d(np.arange(n), [i, j])
+    assert np.abs(ax[others]).max() < 1e-9 * abs(ax[i]) and np.abs(ay).max() < 1e-9 * abs(ax[i])
 
 
 def divergence_and_density(x, y):

@@ -52,16 +52,17 @@ def test_hydrostatic_tank_keeps_its_particles_in_the_tank(still):
 
 
 def test_hydrostatic_bed_pressure_within_2_percent(still):
-    """Issue 2's bar; measured 1951 Pa against ρ g d = 1960 Pa after 1 s. The bed pressure is the
-    mean over the middle 80 % of the bed, which holds while the surface moves (next test)."""
+    """Issue 2's bar; measured 1959 Pa against ρ g d = 1960 Pa after 1 s. The bed pressure is the
+    mean over the middle 80 % of the bed. With the paper's p = 0 on the surface particles it would
+    be ρ0 g (d − dr/2) = 1911 Pa, outside the bar (isph.stepper.surface_pressure)."""
     sc = still.attrs["scene"]
     expected = sc["water"]["density"] * sc["water"]["gravity"] * sc["water"]["level"]
     assert bed_pressure(still, 1.0) == pytest.approx(expected, rel=0.02)
 
 
-@pytest.mark.xfail(strict=True, reason="measured max |u| = 0.22 m/s after 1 s (peak 0.42 m/s), target "
-                   "0.014 m/s: the surface rows sag, and the top corners are unstable")
 def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
+    """Issue 2's bar, 1 % of √(g d) = 14 mm/s; measured 2.3 mm/s after 1 s (the peak, 12.3 mm/s, is
+    at 0.01 s, as the surface rows settle from the lattice). With the symmetric gradient: 0.22 m/s."""
     sc = still.attrs["scene"]
     last = still.isel(time=-1)
     fluid = still["kind"].values == 0

@@ -16,6 +16,7 @@ BAD = [  # (override, words the message must contain)
     ("numerics.h_over_dr=3", "numerics.h_over_dr"),
     ("numerics.beta=1.5", "numerics.beta"),
     ("numerics.solver='gmres'", "numerics.solver"),
+    ("numerics.pressure_gradient='conservative'", "numerics.pressure_gradient"),
     ("numerics.dt=0.05", "numerics.dt"),
     ("numerics.bogus=1", "numerics.bogus"),
     ("water.level=0.5", "water.level"),
