@@ -69,9 +69,9 @@ def corrected_pressure_acceleration(n, m, rho, rho0, p, p_surface, close2, x, y,
                                     ax, ay):
     """−(1/ρ0 ∇p)_i with the kernel-gradient correction of Bonet & Lok (1999), used in (10):
     ∇p_i = L_i⁻ᵀ Σ_j V_j (p_j − p_i) ∇_i W_ij, L_i = Σ_j V_j (r_j − r_i) ⊗ ∇_i W_ij,
-    V_j = m_j/ρ_j, the sums over the ``wet`` neighbours. Exact for a linear pressure however truncated the
-    support: on a flat free surface, where L_i ≈ I/2, the uncorrected sum gives half of the
-    hydrostatic gradient. Where det L_i < 0.1 (1 inside the water, 1/4 on a flat surface: a particle
+    V_j = m_j/ρ_j, the sums over the ``wet`` neighbours. Exact for a linear pressure however
+    truncated the support: on a flat free surface, where L_i ≈ I/2, the uncorrected sum gives half
+    of the hydrostatic gradient. Where det L_i < 0.1 (1 inside the water, 1/4 on a flat surface: a particle
     with few neighbours) the uncorrected sum is used. 1/ρ0, not 1/ρ*: ρ* of a surface particle is
     its truncated kernel sum, not the density of the water it stands for.
 

@@ -172,8 +172,9 @@ def _advance(s):
 def wall_contact(s):
     """Keep fluid particles at least dr/4 inside the tank walls, removing the velocity into the
     wall. Near the free surface, wall and fluid particles both have the surface pressure and the
-    pressure alone does not stop a particle from crossing the wall; the number of particles held back in each
-    step is recorded (``wall_contacts``), so how often this acts is part of the output."""
+    pressure alone does not stop a particle from crossing the wall; the number of particles held
+    back in each step is recorded (``wall_contacts``), so how often this acts is part of the
+    output."""
     P, nf, L = s.particles, s.n_fluid, s.scene.tank.length
     gap = 0.25 * s.scene.numerics.dr
     x, y, u, v = P.x[:nf], P.y[:nf], P.u[:nf], P.v[:nf]

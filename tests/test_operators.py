@@ -75,7 +75,7 @@ def test_corrected_gradient_holds_the_free_surface_row_where_the_symmetric_one_g
 
 def test_corrected_gradient_leaves_out_the_particles_that_are_not_wet():
     """A particle marked not wet is left out of its neighbours' sums, whatever its pressure."""
-    x, y, pairs, m, inner = lattice()
+    x, y, pairs, m, _ = lattice()
     n = x.size
     rho = np.full(n, RHO0)
     wet = np.ones(n, bool)
@@ -155,6 +155,25 @@ def test_ppe_solvers_agree_with_sparse_direct(method):
     assert report.residual < 1e-7
     assert np.abs(p - exact).max() < 1e-5 * np.abs(exact).max()
     assert np.all(p[surface] == 0.0)
+
+
+def test_ppe_with_a_surface_pressure_solves_the_equations_with_the_surface_held_there():
+    """With the free-surface rows at p_surface (the corrected gradient's ρ0 g dr/2), the pressure
+    solves every other row of the full (11), surface columns included, with the surface pressures
+    known, as the shift by p_surface in PressureSolver.solve claims."""
+    x, y, pairs, m, _ = lattice(30)
+    n = x.size
+    rho = RHO0 * (1 + 0.002 * np.random.default_rng(0).standard_normal(n))
+    surface = y > 0.28
+    zeros = np.zeros(n)
+    p = np.zeros(n)
+    PressureSolver("direct", 1e-8, 1).solve(n, m, rho, RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p,
+                                            RHO0 * 9.8 * DR / 2)
+    indptr, indices, data, b = assemble(n, m, rho, RHO0, 1e-3, np.zeros(n, bool), pairs.ptr, pairs.nbr,
+                                        pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0)
+    full = sp.csr_matrix((data, indices, indptr), shape=(n, n))
+    assert np.all(p[surface] == RHO0 * 9.8 * DR / 2)
+    assert np.abs((full @ p - b)[~surface]).max() < 1e-9 * np.abs(b).max()
 
 
 def test_amg_hierarchy_is_rebuilt_once_the_extra_iterations_pay_for_a_build():
