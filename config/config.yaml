@@ -77,6 +77,12 @@ sweeps:
     values: [0]
     overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05",
                 "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
+  long_run_no_interior_test:  # the long run exactly as above, with (20) flagging inside the water too
+    cases: [solitary_rigid]
+    key: numerics.interior_divergence
+    values: [0]
+    overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05",
+                "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
   long_run_symmetric_gradient:  # the long run exactly as above, with the paper's symmetric gradient
     cases: [solitary_rigid]
     key: numerics.pressure_gradient
@@ -93,7 +99,7 @@ sweeps:
     cases: [dam_break_porous]
     key: numerics.wall_contact
     values: ["false"]
-  # Remedies: each default against its alternative, both beds (dr = 0.02 m)
+  # Remedies: each default against its alternative, both beds (dr = 0.02 m but where said)
   ppe_source:                # α of the PPE source; 1 is the paper's (11), 0 the divergence source
     cases: [solitary_rigid, solitary_porous]
     key: numerics.density_weight
@@ -114,6 +120,10 @@ sweeps:
     key: numerics.surface_divergence
     values: [1.5, 0]
     overrides: ["numerics.dr=0.02"]
+  interior_divergence:        # the ∇·r interior test on (20); 0 turns it off. At the validation
+    cases: [solitary_rigid, solitary_porous]   # spacing: at dr = 0.02 m (20) seldom flags inside
+    key: numerics.interior_divergence
+    values: [1.9, 0]
   pressure_gradient:          # the kernel-corrected gradient against the paper's symmetric one
     cases: [solitary_rigid, solitary_porous]
     key: numerics.pressure_gradient

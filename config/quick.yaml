@@ -50,6 +50,10 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.surface_divergence
     values: [1.5, 0]
+  interior_divergence:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.interior_divergence
+    values: [1.9, 0]
   pressure_gradient:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.pressure_gradient

@@ -66,6 +66,25 @@ def water_level(ds, settle=1.0):
             "drift_per_second": slope}
 
 
+def submerged_surface(ds, depth=3.0):
+    """The fluid particles flagged free surface that lie more than ``depth`` × dr below the free
+    surface η(x) above them, at each field output time: points of surface pressure inside the
+    water, which (20) alone makes where the particles' disorder lowers ρ* below β ρ0
+    (numerics.interior_divergence)."""
+    sc = ds.attrs["scene"]
+    dr, level = sc["numerics"]["dr"], sc["water"]["level"]
+    fluid = ds["kind"].values == 0
+    counts = []
+    for t in ds["time"].values:
+        stations, eta, _ = profile(ds, t)
+        snap = ds.sel(time=t)
+        x, y = snap["x"].values[fluid], snap["y"].values[fluid]
+        flagged = snap["free_surface"].values[fluid].astype(bool)
+        top = level + np.interp(x, stations, eta)
+        counts.append(int(np.count_nonzero(flagged & (y < top - depth * dr))))
+    return {"time": ds["time"].values.tolist(), "count": counts, "depth_over_dr": depth}
+
+
 def crest_history(ds, window=VALIDATION_WINDOW):
     """Sample times, crest heights and positions inside ``window``."""
     t = ds["sample_time"].values

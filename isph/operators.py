@@ -22,9 +22,10 @@ def density(n, m, w0, ptr, nbr, w, out):
 
 @pjit
 def position_divergence(n, m, rho, x, y, ptr, nbr, gx, gy, out):
-    """∇·r_i = −Σ_j (m_j/ρ_j) r_ij·∇_i W_ij for particles 0..n-1: 2 inside the water (in 2D),
-    about 1.5 on a flat free surface (Lee et al. 2008; Lind et al. 2012). A pair of particles
-    almost on top of each other adds to ρ (5) but next to nothing to ∇·r, since ∇W(0) = 0."""
+    """∇·r_i = −Σ_j (m_j/ρ_j) r_ij·∇_i W_ij for particles 0..n-1, with the densities ρ given (the
+    particles' own, or ρ0 for their rest volumes): 2 inside the water (in 2D), about 1.5 on a flat
+    free surface (Lee et al. 2008; Lind et al. 2012). A pair of particles almost on top of each
+    other adds to ρ (5) but next to nothing to ∇·r, since ∇W(0) = 0."""
     for i in prange(n):
         s = 0.0
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):

@@ -89,6 +89,9 @@ class Numerics:
     beta: float = _spec("free-surface threshold β in (20)", 0.98, gt=0.0, lt=1.0)
     surface_divergence: float = _spec("fluid particles with ∇·r below this are free surface too "
                                       "(Lind et al. 2012); 0 turns the test off", 1.5, ge=0.0, lt=2.0)
+    interior_divergence: float = _spec("fluid particles with ∇·r (rest volumes m/ρ0) at or above this are "
+                                       "not free surface, whatever their ρ*: their kernel support is full; "
+                                       "0 turns the test off", 1.9, ge=0.0, le=2.5)
     density_weight: float = _spec("α: PPE source α(ρ0 − ρ*)/(ρ*Δt²) + (1 − α)∇·u*/Δt; 1 is (11)", 0.1,
                                   ge=0.0, le=1.0)
     pressure_gradient: str = _spec("the pressure gradient of (10): Shao & Lo's symmetric form, or the "

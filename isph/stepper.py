@@ -95,19 +95,32 @@ def neighbours_predicted(s):
 
 
 def density_and_surface(s):
-    """(5) ρ* at r* for fluid and wall particles; (20) free surface where ρ* < β ρ0, and for the
-    fluid also where ∇·r* < ``numerics.surface_divergence`` (Lind et al. 2012): two particles
-    pressed together at the surface raise each other's ρ* above β ρ0, and without a p = 0 beside
-    them the pressure solve gives them a large negative pressure that throws them out."""
-    P, n = s.particles, s.scene.numerics
+    """(5) ρ* at r* for fluid and wall particles; (20) free surface where ρ* < β ρ0, with two
+    tests on the fluid's ∇·r* = −Σ_j V_j r_ij·∇_i W_ij (2 where the kernel support is full):
+    - not where ∇·r* ≥ ``numerics.interior_divergence``, with the rest volumes V_j = m_j/ρ0: the
+      support is full, and a ρ* below β ρ0 there is the particles' disorder inside the water, not
+      a surface (ρ* weighs the particle itself a quarter of its sum, W(0), and its nearest
+      neighbours most; ∇·r gives the particle itself nothing). Flagged, such a particle would be
+      a point of surface pressure deep in the water. On a lattice (cubic spline, h = 1.3 dr) this
+      ∇·r is 2.02 inside, 1.90 one row under a flat surface and 1.28 on it. With V_j = m_j/ρ_j
+      a droplet of a few particles, their ρ_j a third of ρ0, would count as full;
+    - also where ∇·r* < ``numerics.surface_divergence``, with V_j = m_j/ρ_j (Lind et al. 2012):
+      two particles pressed together at the surface raise each other's ρ* above β ρ0, and
+      without a p = 0 beside them the pressure solve gives them a large negative pressure that
+      throws them out."""
+    P, n, nf = s.particles, s.scene.numerics, s.n_fluid
     operators.density(s.n_rows, P.m, s.work["w0"], s.pairs.ptr, s.pairs.nbr, s.pairs.w, P.rho)
     s.surface = P.rho < n.beta * s.scene.water.density
     s.surface[s.n_rows:] = False
+    div_r = s.work["div_r"]
+    if n.interior_divergence:
+        operators.position_divergence(nf, P.m, s.work["rest_density"], s.xs, s.ys, s.pairs.ptr,
+                                      s.pairs.nbr, s.pairs.gx, s.pairs.gy, div_r)
+        s.surface[:nf] &= div_r < n.interior_divergence
     if n.surface_divergence:
-        div_r = s.work["div_r"]
-        operators.position_divergence(s.n_fluid, P.m, P.rho, s.xs, s.ys, s.pairs.ptr, s.pairs.nbr,
+        operators.position_divergence(nf, P.m, P.rho, s.xs, s.ys, s.pairs.ptr, s.pairs.nbr,
                                       s.pairs.gx, s.pairs.gy, div_r)
-        s.surface[:s.n_fluid] |= div_r < n.surface_divergence
+        s.surface[:nf] |= div_r < n.surface_divergence
 
 
 def pressure_solve(s):
@@ -268,6 +281,7 @@ def make_state(scene, particles):
     n_fluid = int(np.count_nonzero(P.kind == FLUID))
     work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
             "n_fluid": n_fluid, "div_r": np.zeros(n_fluid),
+            "rest_density": np.full(P.n, scene.water.density),
             "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed, "wall_contacts": 0,
             "wet": np.ones(P.n, bool), "surface_pressure": surface_pressure(scene),
             "pressure_solver": PressureSolver(scene.numerics.solver, scene.numerics.tolerance,

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from isph.analysis import open_result, profile, time_averaged_pressure
+from isph.analysis import open_result, profile, submerged_surface, time_averaged_pressure
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "results"
@@ -173,3 +173,23 @@ def test_hydrostatic_tank_figure():
         assert f"{label}: max |u| / √(g d) {100 * speed[-1]:.2f} % at t = {t[-1]:.1f} s" in html
         if name == "still_tank":
             assert speed[-1] < 0.01
+
+
+def test_interior_surface_figure():
+    """The stability page's figure of the free surface inside the water: for each bed, with the
+    interior test and without, the count of flagged particles deep under the surface is the
+    count the NetCDF fields give, the iterations are those of every step, and the page prints
+    them."""
+    html = (ROOT / "book" / "_build" / "html" / "stability.html").read_text()
+    for case in ("solitary_rigid", "solitary_porous"):
+        for value in ("1.9", "0"):
+            name = f"interior_divergence__{case}__{value}"
+            s = summary(name)
+            ds = open_result(RESULTS / "runs" / f"{name}.nc")
+            assert s["scene"]["numerics"]["interior_divergence"] == float(value)
+            assert submerged_surface(ds)["count"] == s["submerged_surface"]["count"]
+            its = ds["ppe_iterations"].values
+            assert its.size == s["steps"] and its.min() >= 1
+            assert s["ppe_iterations_mean"] == pytest.approx(its.mean())
+            assert (f"at most {max(s['submerged_surface']['count'])} flagged particles more than 3 dr under "
+                    f"the surface; {s['ppe_iterations_mean']:.1f} PPE iterations a step") in html

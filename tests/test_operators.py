@@ -5,18 +5,20 @@ import pytest
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from isph import stepper
 from isph.amg import AMGSolver
+from isph.build import build
 from isph.kernels import kernel_value
 from isph.neighbours import Grid, find_pairs
 from isph.operators import (corrected_pressure_acceleration, density, position_divergence,
                             pressure_acceleration)
 from isph.particles import lattice_mass
 from isph.pressure import PressureSolver, assemble
-from isph.stepper import CLOSE_PAIR
+from isph.scene import load_scene
 
 DR, RHO0 = 0.01, 1000.0
 H = 1.3 * DR
-CLOSE2 = (CLOSE_PAIR * DR) ** 2  # the stepper's close-pair distance, squared
+CLOSE2 = (stepper.CLOSE_PAIR * DR) ** 2  # the stepper's close-pair distance, squared
 
 
 def lattice(n=40):
@@ -136,6 +138,60 @@ def test_a_pair_pressed_together_on_the_surface_stays_surface():
     div_r, rho = divergence_and_density(x, y)
     assert rho[top] > 0.98 * RHO0 and rho[-1] > 0.98 * RHO0
     assert div_r[top] < 1.5 and div_r[-1] < 1.5
+
+
+def test_rest_volume_divergence_on_a_lattice():
+    """The values the interior test's threshold 1.9 is set against (isph.stepper.density_and_surface):
+    with the rest volumes m_j/ρ0, ∇·r is 2.02 inside the lattice, 1.90 one row under its flat top and
+    1.28 on it (cubic spline, h = 1.3 dr; lattice sums, to 0.5 %)."""
+    x, y, pairs, m, inner = lattice()
+    n = x.size
+    div_r = np.empty(n)
+    position_divergence(n, m, np.full(n, RHO0), x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, div_r)
+    middle = np.abs(x - 0.2) < 0.1
+    assert div_r[inner] == pytest.approx(2.02, rel=0.005)
+    assert div_r[middle & (y > 0.38) & (y < 0.39)] == pytest.approx(1.90, rel=0.005)
+    assert div_r[middle & (y > 0.39)] == pytest.approx(1.28, rel=0.005)
+
+
+def test_the_middle_of_a_droplet_is_not_a_full_support():
+    """A droplet of 3 × 3 particles: the middle one has ρ* = 962 kg/m³ < β ρ0, so (20) flags it.
+    With the rest volumes m_j/ρ0 of the interior test its ∇·r is 1.54, under 1.9, and it stays
+    surface; with the volumes m_j/ρ_j (ρ_j 581-747 kg/m³) it would be 2.34 and count as full."""
+    x, y = (0.2 + DR * np.array(v, float).ravel() for v in np.meshgrid([-1, 0, 1], [-1, 0, 1]))
+    n = x.size
+    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
+    m = np.full(n, lattice_mass(RHO0, DR, H, 0))
+    rho, rest, own = np.empty(n), np.empty(n), np.empty(n)
+    density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
+    position_divergence(n, m, np.full(n, RHO0), x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, rest)
+    position_divergence(n, m, rho, x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, own)
+    middle = 4
+    assert rho[middle] < 0.98 * RHO0
+    assert rest[middle] < 1.9 < own[middle]
+
+
+@pytest.mark.parametrize("interior_divergence", [1.9, 0.0])
+def test_stretched_water_is_surface_only_at_its_top(scenes, interior_divergence):
+    """Every spacing of the hydrostatic tank 1.2 % wider puts ρ* at ρ0/1.012² = 976 kg/m³, below
+    β ρ0 = 980, all through the water; ∇·r with the rest volumes falls by the same 2.4 %, from
+    2.02 to 1.97, still above 1.9. (20) alone then flags every particle as free surface; with the
+    interior test (numerics.interior_divergence = 1.9) only the top row is, as in the unstretched
+    tank."""
+    scene = load_scene(scenes / "still_tank.toml", [f"numerics.interior_divergence={interior_divergence}"])
+    state, _ = build(scene)
+    P, nf = state.particles, state.n_fluid
+    state.xs, state.ys = 1.012 * P.x, 1.012 * P.y
+    stepper._pairs_at(state, state.xs, state.ys)
+    stepper.density_and_surface(state)
+    deep = state.ys[:nf] < 1.012 * (scene.water.level - 3 * scene.numerics.dr)
+    top = state.ys[:nf] > 1.012 * (scene.water.level - scene.numerics.dr)
+    assert np.all(P.rho[:nf][deep] < scene.numerics.beta * scene.water.density)
+    assert np.all(state.surface[:nf][top])
+    if interior_divergence:
+        assert not np.any(state.surface[:nf][deep])
+    else:
+        assert np.all(state.surface[:nf][deep])
 
 
 @pytest.mark.parametrize("method", ["cg", "amg", "direct"])

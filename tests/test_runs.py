@@ -62,7 +62,7 @@ def test_hydrostatic_bed_pressure_within_2_percent(still):
 
 def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
     """Issue 2's bar, 1 % of √(g d) = 14 mm/s; measured 2.3 mm/s after 1 s (the peak, 12.3 mm/s, is
-    at 0.01 s, as the surface rows settle from the lattice). With the symmetric gradient: 0.22 m/s."""
+    at 0.01 s, as the surface rows settle from the lattice). With the symmetric gradient: 0.21 m/s."""
     sc = still.attrs["scene"]
     last = still.isel(time=-1)
     fluid = still["kind"].values == 0
@@ -72,7 +72,7 @@ def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
 
 def test_coarse_solitary_wave_celerity(coarse_wave):
     """At dr = 0.02 m (10 particles over the depth) the crest still moves at c = √(g(d+a)) within
-    the 2 % bar of the dr = 0.01 m validation (measured: +0.1 %)."""
+    the 2 % bar of the dr = 0.01 m validation (measured: −0.8 %)."""
     v = rigid_validation(coarse_wave)
     assert v["celerity"] == pytest.approx(solitary_celerity(0.06, 0.2, 9.8), rel=0.02)
 

@@ -15,6 +15,7 @@ BAD = [  # (override, words the message must contain)
     ("numerics.kernel='gaussian'", "numerics.kernel"),
     ("numerics.h_over_dr=3", "numerics.h_over_dr"),
     ("numerics.beta=1.5", "numerics.beta"),
+    ("numerics.interior_divergence=3", "numerics.interior_divergence"),
     ("numerics.solver='gmres'", "numerics.solver"),
     ("numerics.pressure_gradient='conservative'", "numerics.pressure_gradient"),
     ("numerics.dt=0.05", "numerics.dt"),

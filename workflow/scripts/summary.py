@@ -2,7 +2,8 @@
 
 import json
 
-from isph.analysis import open_result, porous_validation, rigid_validation, water_level
+from isph.analysis import (open_result, porous_validation, rigid_validation, submerged_surface,
+                           water_level)
 
 
 def summarise(path, rigid_path=None):
@@ -15,7 +16,8 @@ def summarise(path, rigid_path=None):
            "courant_max": float(at.get("courant_max", 0.0)),
            "courant_violations": int(at.get("courant_violations", 0)),
            "wall_contacts": int(ds["wall_contacts"].values.sum()),
-           "water_level": water_level(ds)}
+           "ppe_iterations_mean": float(ds["ppe_iterations"].mean()),
+           "water_level": water_level(ds), "submerged_surface": submerged_surface(ds)}
     if at["status"] == "complete" and sc["initial"]["kind"] == "solitary":
         out["rigid"] = rigid_validation(ds)
         if sc["porous"]:
