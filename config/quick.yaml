@@ -4,7 +4,7 @@ cases:
   solitary_porous: data/scenes/solitary_porous.toml
   still_tank: data/scenes/still_tank.toml
 
-overrides: ["numerics.dr=0.02", "numerics.dt=0.002"]
+overrides: ["numerics.dr=0.02"]  # the paper's Δt = 0.001 s, as the validation page's bars assume
 
 sweeps:
   interface_width:
