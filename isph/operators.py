@@ -21,17 +21,22 @@ def density(n, m, w0, ptr, nbr, w, out):
 
 
 @pjit
-def position_divergence(n, m, rho, x, y, ptr, nbr, gx, gy, out):
-    """∇·r_i = −Σ_j (m_j/ρ_j) r_ij·∇_i W_ij for particles 0..n-1, with the densities ρ given (the
-    particles' own, or ρ0 for their rest volumes): 2 inside the water (in 2D), about 1.5 on a flat
-    free surface (Lee et al. 2008; Lind et al. 2012). A pair of particles almost on top of each
-    other adds to ρ (5) but next to nothing to ∇·r, since ∇W(0) = 0."""
+def position_divergence(n, m, rho, rho0, x, y, ptr, nbr, gx, gy, own, rest):
+    """∇·r_i = −Σ_j V_j r_ij·∇_i W_ij for particles 0..n-1, in one pass with two volumes: the
+    particles' own, V_j = m_j/ρ_j, into ``own`` (Lee et al. 2008; Lind et al. 2012), and their rest
+    volumes, V_j = m_j/ρ0, into ``rest``. 2 inside the water (in 2D), about 1.3-1.5 on a flat free
+    surface. A pair of particles almost on top of each other adds to ρ (5) but next to nothing to
+    ∇·r, since ∇W(0) = 0."""
     for i in prange(n):
-        s = 0.0
+        s_own = 0.0
+        s_rest = 0.0
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
             j = np.uint32(nbr[k])
-            s -= m[j] / rho[j] * ((x[i] - x[j]) * gx[k] + (y[i] - y[j]) * gy[k])
-        out[i] = s
+            t = (x[i] - x[j]) * gx[k] + (y[i] - y[j]) * gy[k]
+            s_own -= m[j] / rho[j] * t
+            s_rest -= m[j] / rho0 * t
+        own[i] = s_own
+        rest[i] = s_rest
 
 
 @pjit

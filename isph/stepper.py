@@ -112,15 +112,15 @@ def density_and_surface(s):
     operators.density(s.n_rows, P.m, s.work["w0"], s.pairs.ptr, s.pairs.nbr, s.pairs.w, P.rho)
     s.surface = P.rho < n.beta * s.scene.water.density
     s.surface[s.n_rows:] = False
-    div_r = s.work["div_r"]
+    if not (n.interior_divergence or n.surface_divergence):
+        return
+    own, rest = s.work["div_r_own"], s.work["div_r_rest"]
+    operators.position_divergence(nf, P.m, P.rho, s.scene.water.density, s.xs, s.ys, s.pairs.ptr,
+                                  s.pairs.nbr, s.pairs.gx, s.pairs.gy, own, rest)
     if n.interior_divergence:
-        operators.position_divergence(nf, P.m, s.work["rest_density"], s.xs, s.ys, s.pairs.ptr,
-                                      s.pairs.nbr, s.pairs.gx, s.pairs.gy, div_r)
-        s.surface[:nf] &= div_r < n.interior_divergence
+        s.surface[:nf] &= rest < n.interior_divergence
     if n.surface_divergence:
-        operators.position_divergence(nf, P.m, P.rho, s.xs, s.ys, s.pairs.ptr, s.pairs.nbr,
-                                      s.pairs.gx, s.pairs.gy, div_r)
-        s.surface[:nf] |= div_r < n.surface_divergence
+        s.surface[:nf] |= own < n.surface_divergence
 
 
 def pressure_solve(s):
@@ -280,8 +280,7 @@ def make_state(scene, particles):
     max_speed = scene.numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * scene.tank.height)
     n_fluid = int(np.count_nonzero(P.kind == FLUID))
     work = {"ax": np.zeros(P.n), "ay": np.zeros(P.n), "w0": kernel_value(kernel, 0.0, h),
-            "n_fluid": n_fluid, "div_r": np.zeros(n_fluid),
-            "rest_density": np.full(P.n, scene.water.density),
+            "n_fluid": n_fluid, "div_r_own": np.zeros(n_fluid), "div_r_rest": np.zeros(n_fluid),
             "n_rows": int(np.count_nonzero(P.kind != DUMMY)), "max_speed": max_speed, "wall_contacts": 0,
             "wet": np.ones(P.n, bool), "surface_pressure": surface_pressure(scene),
             "pressure_solver": PressureSolver(scene.numerics.solver, scene.numerics.tolerance,

@@ -108,21 +108,22 @@ def test_corrected_gradient_pushes_a_close_pair_apart_and_keeps_its_momentum():
 
 
 def divergence_and_density(x, y):
-    """∇·r and ρ (5) of a block of particles (free on all four sides)."""
+    """∇·r with the own volumes m_j/ρ_j and with the rest volumes m_j/ρ0, and ρ (5), of a block of
+    particles (free on all four sides)."""
     n = x.size
     pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
     m = np.full(n, lattice_mass(RHO0, DR, H, 0))
-    rho, div_r = np.empty(n), np.empty(n)
+    rho, own, rest = np.empty(n), np.empty(n), np.empty(n)
     density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
-    position_divergence(n, m, rho, x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, div_r)
-    return div_r, rho
+    position_divergence(n, m, rho, RHO0, x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, own, rest)
+    return own, rest, rho
 
 
 def test_position_divergence_is_two_inside_and_marks_only_the_top_row():
     """∇·r = 2 in 2D inside (the lattice sum is within 2 % of it); the threshold 1.5 of
     numerics.surface_divergence marks the top row and leaves the row under it inside."""
     x, y, _, _, inner = lattice()
-    div_r, _ = divergence_and_density(x, y)
+    div_r, _, _ = divergence_and_density(x, y)
     middle = np.abs(x - 0.2) < 0.1
     assert div_r[inner] == pytest.approx(2.0, rel=0.02)
     assert np.all(div_r[middle & (y > 0.39)] < 1.5)
@@ -135,7 +136,7 @@ def test_a_pair_pressed_together_on_the_surface_stays_surface():
     x, y, _, _, _ = lattice()
     top = np.flatnonzero((y > 0.39) & (np.abs(x - 0.205) < 0.001))[0]
     x, y = np.append(x, x[top] + 0.2 * DR), np.append(y, y[top])
-    div_r, rho = divergence_and_density(x, y)
+    div_r, _, rho = divergence_and_density(x, y)
     assert rho[top] > 0.98 * RHO0 and rho[-1] > 0.98 * RHO0
     assert div_r[top] < 1.5 and div_r[-1] < 1.5
 
@@ -144,10 +145,8 @@ def test_rest_volume_divergence_on_a_lattice():
     """The values the interior test's threshold 1.9 is set against (isph.stepper.density_and_surface):
     with the rest volumes m_j/ρ0, ∇·r is 2.02 inside the lattice, 1.90 one row under its flat top and
     1.28 on it (cubic spline, h = 1.3 dr; lattice sums, to 0.5 %)."""
-    x, y, pairs, m, inner = lattice()
-    n = x.size
-    div_r = np.empty(n)
-    position_divergence(n, m, np.full(n, RHO0), x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, div_r)
+    x, y, _, _, inner = lattice()
+    _, div_r, _ = divergence_and_density(x, y)
     middle = np.abs(x - 0.2) < 0.1
     assert div_r[inner] == pytest.approx(2.02, rel=0.005)
     assert div_r[middle & (y > 0.38) & (y < 0.39)] == pytest.approx(1.90, rel=0.005)
@@ -159,13 +158,7 @@ def test_the_middle_of_a_droplet_is_not_a_full_support():
     With the rest volumes m_j/ρ0 of the interior test its ∇·r is 1.54, under 1.9, and it stays
     surface; with the volumes m_j/ρ_j (ρ_j 581-747 kg/m³) it would be 2.34 and count as full."""
     x, y = (0.2 + DR * np.array(v, float).ravel() for v in np.meshgrid([-1, 0, 1], [-1, 0, 1]))
-    n = x.size
-    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
-    m = np.full(n, lattice_mass(RHO0, DR, H, 0))
-    rho, rest, own = np.empty(n), np.empty(n), np.empty(n)
-    density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
-    position_divergence(n, m, np.full(n, RHO0), x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, rest)
-    position_divergence(n, m, rho, x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, own)
+    own, rest, rho = divergence_and_density(x, y)
     middle = 4
     assert rho[middle] < 0.98 * RHO0
     assert rest[middle] < 1.9 < own[middle]
