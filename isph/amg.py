@@ -6,30 +6,18 @@ The PPE matrix changes little from one step to the next, so a smoothed-aggregati
 smooths with the current matrix on the finest level (weighted Jacobi, one sweep before and one
 after) and corrects with the stored coarse levels.
 - Strength: connections weaker than θ = 0.04 of the strongest in their row do not join
-  aggregates. With pyamg's default θ = 0, the kernel's many weak outer neighbours make
-  aggregates of about 25 particles (8980 rows → 349 → 24) and CG needs twice the iterations.
+  aggregates; with pyamg's default θ = 0 the kernel's many weak outer neighbours make large
+  aggregates and CG needs twice the iterations.
 - Rebuild: once the iterations spent above the count of the first solve after the last build add
-  up to 300 (`build_cost`). A build (pyamg, spectral radii, coarse inverse) takes about 50 ms at
-  dr = 0.01 m, some 150 CG iterations, and a fresh hierarchy seldom brings the count all the way
-  back.
-
-Measured over the whole rigid validation run at dr = 0.01 m (rtol 1e-6, 2 threads; ms per step
-and mean PPE iterations; run-to-run spread about ±0.4 ms):
-- θ (with the earlier rule, a rebuild whenever a solve took 1.5 times the first count): θ = 0
-  10.2, 18.2; θ = 0.02 (8980 → 668 → 76) 8.0, 10.4; θ = 0.04 (→ 798 → 97) 8.0-8.5, 9.5;
-  θ = 0.06 8.4, 9.1; θ = 0.08 (→ 1222 → 182) 9.1, 8.4; Ruge-Stüben instead 8.4, 8.8.
-- Build cost 45, 90, 180, 300, 360 iterations: 9.8, 8.7, 8.4, 8.4, 8.1 ms (26, 14, 10, 6, 6
-  builds). On the porous bed with the averaged interface, whose count stays near 21 however
-  often the hierarchy is rebuilt: 55, 41, 31, 28, 27 ms; the 1.5× rule rebuilt there every other
-  step, 100 ms.
-- In an earlier version of this solver, two Jacobi sweeps cost more time than the iterations they
-  saved (17.7 against 16.7 ms per step).
+  up to `build_cost` = 300, about twice what a build costs in CG iterations.
+The measurements behind θ, the rebuild rule and the single smoothing sweep are in the README
+(Speed).
 
 The whole solve (CG and its V-cycles) is compiled, over the levels' CSR arrays held in typed
 lists; the lists are rebuilt from the plain arrays after unpickling (checkpoints). CG and the
-V-cycle are serial functions that call the parallel kernels: built this way, one V-cycle at
-dr = 0.01 m takes 193 µs, against 295 µs as one parallel function looping over a run-time
-number of sweeps. The same CG with a single level is the Jacobi-preconditioned CG (`pcg_jacobi`).
+V-cycle are serial functions that call the parallel kernels, which is faster than one parallel
+function looping over a run-time number of sweeps. The same CG with a single level is the
+Jacobi-preconditioned CG (`pcg_jacobi`).
 """
 
 import numpy as np
@@ -212,6 +200,8 @@ class AMGSolver:
                 if lv["P"] is not None:
                     P.append(lv["P"])
                     R.append(lv["R"])
+            if not len(P):  # one level (at most max_coarse rows): an empty typed list needs its type
+                P, R = (List.empty_list(typeof(A[0])) for _ in range(2))
             self._compiled = (A, P, R, weights, b, x, r)
         return self._compiled
 

@@ -3,43 +3,42 @@
 Reads only the files (through xarray); never the solver's state.
 """
 
-import json
-
 import numpy as np
 import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
+from isph.porous import block_permeability
+from isph.scene import Scene
 from isph.surface import surface_height
-from isph.theory import (hydraulic_conductivity, mean_relative_error, permeability, porous_wave_height,
-                         solitary_celerity, solitary_elevation)
+from isph.theory import (hydraulic_conductivity, mean_relative_error, porous_wave_height, solitary_celerity,
+                         solitary_elevation)
 
 VALIDATION_WINDOW = (0.1, 1.2)  # s: the paper's Figs 4-6 span
 PROFILE_EXTENT = 0.05  # profiles are compared where (25) exceeds this fraction of a
 
 
 def open_result(path):
-    """The dataset, with the resolved scene as ``ds.attrs['scene']`` parsed into a dict."""
+    """The dataset, with the resolved `Scene` it was run with as ``ds.attrs['scene']``."""
     ds = xr.open_dataset(path)
-    ds.attrs["scene"] = json.loads(ds.attrs["scene"])
+    ds.attrs["scene"] = Scene.from_json(ds.attrs["scene"])
     return ds
 
 
 def _wave(scene):
-    i, w = scene["initial"], scene["water"]
-    depth = i["depth"] or w["level"]
-    return i["amplitude"], depth, i["crest_x"], w["gravity"]
+    """a, d, x0 and g of (25)-(26)."""
+    return scene.initial.amplitude, scene.wave_depth, scene.initial.crest_x, scene.water.gravity
 
 
 def profile(ds, t, spacing=None):
     """Free-surface elevation η(x) above the still-water level at the output time nearest t."""
     sc = ds.attrs["scene"]
-    n = sc["numerics"]
-    dr, h = n["dr"], n["h_over_dr"] * n["dr"]
+    numerics = sc.numerics
+    dr = numerics.dr
     snap = ds.sel(time=t, method="nearest")
     fluid = (ds["kind"] == 0).values
     x, y = snap["x"].values[fluid], snap["y"].values[fluid]
-    stations = np.arange(dr, sc["tank"]["length"] - dr / 2, spacing or dr)
-    eta = surface_height(x, y, stations, dr, h, KERNELS[n["kernel"]]) - sc["water"]["level"]
+    stations = np.arange(dr, sc.tank.length - dr / 2, spacing or dr)
+    eta = surface_height(x, y, stations, dr, numerics.h, KERNELS[numerics.kernel]) - sc.water.level
     return stations, eta, float(snap["time"])
 
 
@@ -72,7 +71,7 @@ def submerged_surface(ds, depth=3.0):
     water, which (20) alone makes where the particles' disorder lowers ρ* below β ρ0
     (numerics.interior_divergence)."""
     sc = ds.attrs["scene"]
-    dr, level = sc["numerics"]["dr"], sc["water"]["level"]
+    dr, level = sc.numerics.dr, sc.water.level
     fluid = ds["kind"].values == 0
     counts = []
     for t in ds["time"].values:
@@ -110,14 +109,13 @@ def rigid_validation(ds):
 def bed_pressure(ds, t, margin=0.1):
     """Mean pressure on the bed line y = 0, Shepard-interpolated from the fluid, wall and dummy
     particles at the output time nearest t, over stations that keep ``margin`` × L from the walls."""
-    sc = ds.attrs["scene"]
-    n = sc["numerics"]
-    h, L = n["h_over_dr"] * n["dr"], sc["tank"]["length"]
+    numerics = ds.attrs["scene"].numerics
+    h, L = numerics.h, ds.attrs["scene"].tank.length
     snap = ds.sel(time=t, method="nearest")
     x, y, p = snap["x"].values, snap["y"].values, snap["p"].values
-    kernel = KERNELS[n["kernel"]]
+    kernel = KERNELS[numerics.kernel]
     values = []
-    for xq in np.arange(margin * L, (1 - margin) * L, n["dr"]):
+    for xq in np.arange(margin * L, (1 - margin) * L, numerics.dr):
         near = np.flatnonzero((np.abs(x - xq) < 2 * h) & (np.abs(y) < 2 * h))
         w = np.array([kernel_value(kernel, float(np.hypot(x[j] - xq, y[j])), h) for j in near])
         values.append(np.sum(w * p[near]) / np.sum(w))
@@ -129,8 +127,8 @@ def time_averaged_pressure(ds, t, half_window=0.05, cell=None):
     square cells (default 2 dr); returns cell centres X, Y, the mean pressure (NaN in cells no
     fluid particle visited) and the hydrostatic ρ0 g (level − y)."""
     sc = ds.attrs["scene"]
-    cell = cell or 2 * sc["numerics"]["dr"]
-    L, H = sc["tank"]["length"], sc["tank"]["height"]
+    cell = cell or 2 * sc.numerics.dr
+    L, H = sc.tank.length, sc.tank.height
     nx, ny = int(np.ceil(L / cell)), int(np.ceil(H / cell))
     total, count = np.zeros((ny, nx)), np.zeros((ny, nx))
     fluid = ds["kind"].values == 0
@@ -148,15 +146,15 @@ def time_averaged_pressure(ds, t, half_window=0.05, cell=None):
     X, Y = np.meshgrid((np.arange(nx) + 0.5) * cell, (np.arange(ny) + 0.5) * cell)
     with np.errstate(invalid="ignore"):
         mean = total / count
-    w = sc["water"]
-    return X, Y, mean, w["density"] * w["gravity"] * (w["level"] - Y), times[chosen]
+    w = sc.water
+    return X, Y, mean, w.density * w.gravity * (w.level - Y), times[chosen]
 
 
 def describe(path):
     """A few lines on one result file: scene, particles, steps, wall time, status, errors."""
     ds = open_result(path)
     at = ds.attrs
-    lines = [f"{path}: scene {at['scene'].get('name')}, status {at['status']}",
+    lines = [f"{path}: scene {at['scene'].name}, status {at['status']}",
              f"  particles {at['n_particles']} ({at['n_fluid']} fluid), steps {at.get('steps', '?')}, "
              f"wall time {float(at.get('wall_seconds', np.nan)):.1f} s, "
              f"{float(at.get('particle_steps_per_second', np.nan)):.3g} particle-steps/s",
@@ -164,14 +162,14 @@ def describe(path):
              f"({at.get('courant_violations', '?')} steps above (21))"]
     if at["status"] == "failed":
         lines.append(f"  failure: {at.get('failure')}")
-    if at["scene"]["initial"]["kind"] == "solitary" and ds["sample_time"].values.max() >= VALIDATION_WINDOW[1] - 1e-6:
+    if at["scene"].initial.kind == "solitary" and ds["sample_time"].values.max() >= VALIDATION_WINDOW[1] - 1e-6:
         v = rigid_validation(ds)
         lines.append(f"  against (25): celerity {v['celerity']:.4f} m/s vs {v['celerity_theory']:.4f} "
                      f"({v['celerity_error_percent']:+.2f} %), crest-height error "
                      f"{v['crest_height_mre_percent']:.2f} %")
         lines.append("  profile RMS / a: " + ", ".join(f"t={k}: {r:.3f}"
                                                       for k, r in v["profile_rms_over_a"].items()))
-        if at["scene"]["porous"]:
+        if at["scene"].porous:
             w = porous_validation(ds)
             lines.append(f"  against (27): wave-height error {w['height_mre_percent']:.2f} % over "
                          f"x = {w['x_range'][0]:.2f}-{w['x_range'][1]:.2f} m of crest travel")
@@ -184,21 +182,17 @@ def porous_validation(ds, rigid=None):
     against (27)/H_i, which takes the numerical damping out."""
     sc = ds.attrs["scene"]
     a, d, x0, g = _wave(sc)
-    bed = sc["porous"][0]
-    nu = sc["water"]["viscosity"] / sc["water"]["density"]
-    if bed["grain_diameter"]:
-        k_p = permeability(bed["porosity"], bed["grain_diameter"])
-    else:
-        k_p = bed["permeability"]
-    K = hydraulic_conductivity(k_p, nu, g)
-    t, height, position = crest_history(ds, (VALIDATION_WINDOW[0], sc["numerics"]["t_end"]))
+    bed = sc.porous[0]
+    k_p = block_permeability(bed)
+    K = hydraulic_conductivity(k_p, sc.water.viscosity / sc.water.density, g)
+    t, height, position = crest_history(ds, (VALIDATION_WINDOW[0], sc.numerics.t_end))
     x = position - x0
-    theory = porous_wave_height(x, a, d, bed["y1"] - bed["y0"], K, g)
+    theory = porous_wave_height(x, a, d, bed.y1 - bed.y0, K, g)
     out = {"K": K, "k_p": k_p, "x_range": [float(x.min()), float(x.max())],
            "height_mre_percent": mean_relative_error(height, theory),
            "x": x.tolist(), "height": height.tolist(), "theory": theory.tolist(), "t": t.tolist()}
     if rigid is not None:
-        rt, rh, _ = crest_history(rigid, (VALIDATION_WINDOW[0], sc["numerics"]["t_end"]))
+        rt, rh, _ = crest_history(rigid, (VALIDATION_WINDOW[0], sc.numerics.t_end))
         ratio = height / np.interp(t, rt, rh)
         out["ratio"] = ratio.tolist()
         out["ratio_mre_percent"] = mean_relative_error(ratio, theory / a)

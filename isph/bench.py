@@ -15,8 +15,7 @@ def measure(scene, steps=None):
     """Seconds per step of each stage over ``steps`` steps (default: the whole run to t_end), after
     two untimed steps, which compile or load the JIT cache (the second step is the first to
     re-evaluate a neighbour list). The whole run is the default because the pressure solve gets
-    harder as the wave develops (rigid scene, dr = 0.01 m: 9 iterations over the first 150 steps,
-    16 over the run)."""
+    harder as the wave develops."""
     dt = scene.numerics.dt or scene.numerics.dt_max
     steps = steps or max(1, round(scene.numerics.t_end / dt) - 2)
     t0 = time.perf_counter()
@@ -29,7 +28,7 @@ def measure(scene, steps=None):
     t0 = time.perf_counter()
     for _ in range(steps):
         stepper.step(dt)
-        iterations.append(state.ppe.iterations)
+        iterations.append(state.pressure.report.iterations)
     wall = time.perf_counter() - t0
     n = state.particles.n
     return {"dr": scene.numerics.dr, "solver": scene.numerics.solver, "particles": n, "steps": steps,

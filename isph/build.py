@@ -1,37 +1,71 @@
-"""From a scene to a ready-to-step state: particles, masses (4), and the list of stages."""
+"""From a scene to a ready-to-step state: the discretisation, the particles with their mass (4),
+the typed state each stage shares, and the list of stages the scene's physics needs."""
 
-from isph import porous
-from isph.particles import build_particles
-from isph.stepper import (RIGID_STAGES, Stepper, corrected_corrector, corrector, discretisation, make_state,
-                           predictor, pressure_solve, wall_contact)
+import numpy as np
+
+from isph import porous, stepper, walls
+from isph.health import Health, health_check
+from isph.kernels import KERNELS
+from isph.neighbours import Grid, NeighbourList
+from isph.particles import DUMMY, FLUID, build_particles
+from isph.pressure import PressureSolver
+from isph.state import State
+
+SKIN = 0.2  # Verlet skin / h: a search every few steps (README, Speed)
 
 
 def stages_for(scene):
-    """The stages a scene needs, in order; physics a scene does not declare is not in the list."""
-    stages = [st for st in RIGID_STAGES if st is not wall_contact or scene.numerics.wall_contact]
-    if scene.numerics.pressure_gradient == "corrected":
-        stages[stages.index(corrector)] = corrected_corrector
-    if not scene.porous:
-        return stages
+    """The stages of one step, in order, each with the scene condition that includes it."""
+    numerics, has_porous, interface = scene.numerics, bool(scene.porous), scene.interface.model
+    corrected = numerics.pressure_gradient == "corrected"
+    plan = [
+        (porous.porous_media, has_porous),
+        (stepper.neighbours_now, True),
+        (stepper.predictor, True),
+        (porous.porous_drag, has_porous),
+        (porous.interface_velocity, has_porous and interface == "paper"),
+        (stepper.drift, True),
+        (stepper.neighbours_predicted, True),
+        (stepper.density_and_surface, True),
+        (stepper.pressure_solve, True),
+        (porous.interface_pressure, has_porous and interface == "paper"),
+        (porous.averaged_interface_pressure, has_porous and interface == "averaged"),
+        (stepper.corrector, not corrected),
+        (stepper.corrected_corrector, corrected),
+        (walls.wall_contact, numerics.wall_contact),
+        (health_check, True),
+    ]
+    return [stage for stage, included in plan if included]
 
-    def insert_after(stage, *new):
-        k = stages.index(stage) + 1
-        stages[k:k] = new
 
-    stages.insert(0, porous.porous_media)
-    insert_after(predictor, porous.porous_drag)
-    if scene.interface.model == "paper":
-        insert_after(porous.porous_drag, porous.interface_velocity)
-        insert_after(pressure_solve, porous.interface_pressure)
-    elif scene.interface.model == "averaged":
-        insert_after(pressure_solve, porous.averaged_interface_pressure)
-    return stages
+def surface_pressure(scene):
+    """Pressure on the free-surface particles: 0, as in the paper, for the symmetric gradient,
+    which pushes the surface particles out under any constant pressure; ρ0 g dr/2 for the
+    corrected gradient, which sees only pressure differences, so that p = 0 falls half a spacing
+    above the surface particles' centres, on the free surface itself (where `isph.surface` puts
+    it), and the bed pressure of still water is ρ0 g d, not ρ0 g (d − dr/2)."""
+    if scene.numerics.pressure_gradient == "symmetric":
+        return 0.0
+    return 0.5 * scene.water.density * scene.water.gravity * scene.numerics.dr
 
 
 def build(scene):
-    """Particles and stepper for ``scene``."""
-    h, kernel, _, _ = discretisation(scene)
-    state = make_state(scene, build_particles(scene, h, kernel))
-    if scene.porous:
-        state.work.update(porous.porous_work(scene))
-    return state, Stepper(state, stages_for(scene))
+    """The state and the stepper of ``scene``, at t = 0."""
+    numerics, tank = scene.numerics, scene.tank
+    h, kernel, dr = numerics.h, KERNELS[numerics.kernel], numerics.dr
+    P = build_particles(scene, h, kernel)
+    n_fluid = int(np.count_nonzero(P.kind == FLUID))
+    n_rows = int(np.count_nonzero(P.kind != DUMMY))
+    skin = SKIN * h
+    grid = Grid.covering(-4 * dr, -4 * dr, tank.length + 4 * dr, tank.height + 4 * dr, 2 * h + skin)
+    max_speed = numerics.max_speed or 10.0 * np.sqrt(scene.water.gravity * tank.height)
+    state = State(
+        scene=scene, particles=P, n_fluid=n_fluid, n_rows=n_rows, h=h, kernel=kernel,
+        neighbours=NeighbourList(h, kernel, grid, skin, n_rows),
+        pressure=PressureSolver(numerics.solver, numerics.tolerance, numerics.max_iterations),
+        surface_pressure=surface_pressure(scene), health=Health(max_speed),
+        xs=P.x.copy(), ys=P.y.copy(), us=P.u.copy(), vs=P.v.copy(), ax=np.zeros(P.n), ay=np.zeros(P.n),
+        surface=np.zeros(P.n, bool), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
+        wet=np.ones(P.n, bool), walls=walls.WallContact() if numerics.wall_contact else None,
+        porous=porous.PorousBed.of(scene) if scene.porous else None)
+    return state, stepper.Stepper(state, stages_for(scene))

@@ -41,7 +41,7 @@ def _status(path):
 
 def cmd_run(args):
     from isph.run import simulate
-    from isph.stepper import Unstable
+    from isph.health import Unstable
 
     scene = load_scene(args.scene, args.set)
     out = Path(args.output)

@@ -8,9 +8,7 @@ debugging.
 The gather loops index through unsigned integers, ``for k in range(np.uint64(ptr[i]),
 np.uint64(ptr[i + 1]))`` and ``j = np.uint32(nbr[k])``: on a signed index Numba tests for a
 negative value and wraps it round, on every access, and that test keeps LLVM from vectorising the
-loop. Measured on the PPE matrix at dr = 0.01 m (168 000 entries, 2 threads): a CSR product takes
-59 µs with unsigned indices against 128 µs with signed ones; over the whole rigid run the density,
-predictor and corrector stages each take about half the time they took.
+loop (about twice as fast unsigned: README, Speed).
 """
 
 from numba import njit, prange  # noqa: F401  (prange is re-exported for the kernels)

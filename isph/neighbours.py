@@ -12,7 +12,7 @@ The skin lets a list found at one configuration serve a later one (`refresh_pair
 no particle has moved more than skin/2 since the search, every pair now closer than 2h is in it.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -144,8 +144,7 @@ def _refresh(x, y, h, kernel, ptr, nbr, w, gx, gy, f):
 
 class PairBuffers:
     """Arrays the pairs are written into, kept from one search to the next and grown when a
-    search needs more room: fresh arrays at every search cost their page faults (measured at
-    dr = 0.01 m: median search 2.66 ms with fresh arrays against 1.58 ms with reused memory)."""
+    search needs more room: fresh arrays at every search cost their page faults (README, Speed)."""
 
     def __init__(self):
         self.nbr = np.empty(0, np.int64)
@@ -183,3 +182,26 @@ def refresh_pairs(pairs, x, y, h, kernel):
         return False
     _refresh(x, y, h, kernel, pairs.ptr, pairs.nbr, pairs.w, pairs.gx, pairs.gy, pairs.f)
     return True
+
+
+@dataclass
+class NeighbourList:
+    """The pairs of particles 0..rows-1 at the latest positions: the list in hand re-evaluated there
+    while no particle has moved more than skin/2 since its search (`refresh_pairs`), else a new
+    search (`find_pairs`) into the same buffers."""
+
+    h: float
+    kernel: int
+    grid: Grid
+    skin: float
+    rows: int
+    pairs: Pairs = None
+    buffers: PairBuffers = field(default_factory=PairBuffers)
+    searches: int = 0
+
+    def update(self, x, y):
+        """The pairs at (x, y)."""
+        if self.pairs is None or not refresh_pairs(self.pairs, x, y, self.h, self.kernel):
+            self.pairs = find_pairs(x, y, self.h, self.kernel, self.grid, self.rows, self.buffers, self.skin)
+            self.searches += 1
+        return self.pairs

@@ -1,7 +1,7 @@
 """SPH operators on the neighbour pairs, as pure compiled loops over flat arrays.
 
 Each loop gathers over the neighbours j of particle i in their fixed CSR order, so particles can
-be processed in parallel and two runs give identical bits. Rows 0..n-1 are the particles the
+be processed in parallel and two runs give identical bits. Rows 0..rows-1 are the particles the
 operator is evaluated for (fluid first in the particle order).
 """
 
@@ -11,9 +11,9 @@ from isph.jit import pjit, prange
 
 
 @pjit
-def density(n, m, w0, ptr, nbr, w, out):
-    """(5) ρ_i = Σ_j m_j W_ij, self term m_i W(0) included, for particles 0..n-1."""
-    for i in prange(n):
+def density(rows, m, w0, ptr, nbr, w, out):
+    """(5) ρ_i = Σ_j m_j W_ij, self term m_i W(0) included, for particles 0..rows-1."""
+    for i in prange(rows):
         s = m[i] * w0
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
             s += m[np.uint32(nbr[k])] * w[k]
@@ -21,13 +21,13 @@ def density(n, m, w0, ptr, nbr, w, out):
 
 
 @pjit
-def position_divergence(n, m, rho, rho0, x, y, ptr, nbr, gx, gy, own, rest):
-    """∇·r_i = −Σ_j V_j r_ij·∇_i W_ij for particles 0..n-1, in one pass with two volumes: the
+def position_divergence(rows, m, rho, rho0, x, y, ptr, nbr, gx, gy, own, rest):
+    """∇·r_i = −Σ_j V_j r_ij·∇_i W_ij for particles 0..rows-1, in one pass with two volumes: the
     particles' own, V_j = m_j/ρ_j, into ``own`` (Lee et al. 2008; Lind et al. 2012), and their rest
     volumes, V_j = m_j/ρ0, into ``rest``. 2 inside the water (in 2D), about 1.3-1.5 on a flat free
     surface. A pair of particles almost on top of each other adds to ρ (5) but next to nothing to
     ∇·r, since ∇W(0) = 0."""
-    for i in prange(n):
+    for i in prange(rows):
         s_own = 0.0
         s_rest = 0.0
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
@@ -40,9 +40,9 @@ def position_divergence(n, m, rho, rho0, x, y, ptr, nbr, gx, gy, own, rest):
 
 
 @pjit
-def viscous_acceleration(n, m, rho, u, v, mu, ptr, nbr, f, ax, ay):
+def viscous_acceleration(rows, m, rho, u, v, mu, ptr, nbr, f, ax, ay):
     """(9) ((μ/ρ)∇²u)_i = Σ_j 4 m_j (μ_i + μ_j) r_ij·∇_i W_ij / ((ρ_i + ρ_j)²(|r_ij|² + η²)) (u_i − u_j)."""
-    for i in prange(n):
+    for i in prange(rows):
         sx = 0.0
         sy = 0.0
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
@@ -55,9 +55,9 @@ def viscous_acceleration(n, m, rho, u, v, mu, ptr, nbr, f, ax, ay):
 
 
 @pjit
-def pressure_acceleration(n, m, rho, p, ptr, nbr, gx, gy, ax, ay):
+def pressure_acceleration(rows, m, rho, p, ptr, nbr, gx, gy, ax, ay):
     """−(1/ρ ∇p)_i = −Σ_j m_j (p_i/ρ_i² + p_j/ρ_j²) ∇_i W_ij (Shao & Lo 2003), used in (10)."""
-    for i in prange(n):
+    for i in prange(rows):
         pi = p[i] / rho[i] ** 2
         sx = 0.0
         sy = 0.0
@@ -71,7 +71,7 @@ def pressure_acceleration(n, m, rho, p, ptr, nbr, gx, gy, ax, ay):
 
 
 @pjit
-def corrected_pressure_acceleration(n, m, rho, rho0, p, p_surface, close2, x, y, wet, ptr, nbr, gx, gy,
+def corrected_pressure_acceleration(rows, m, rho, rho0, p, p_surface, close2, x, y, wet, ptr, nbr, gx, gy,
                                     ax, ay):
     """−(1/ρ0 ∇p)_i with the kernel-gradient correction of Bonet & Lok (1999), used in (10):
     ∇p_i = L_i⁻ᵀ Σ_j V_j (p_j − p_i) ∇_i W_ij, L_i = Σ_j V_j (r_j − r_i) ⊗ ∇_i W_ij,
@@ -85,7 +85,7 @@ def corrected_pressure_acceleration(n, m, rho, rho0, p, p_surface, close2, x, y,
     closer than √close2 also get the symmetric pair force of Shao & Lo (2003), measured from the
     free-surface pressure, −m_j (p_i + p_j − 2 p_surface)/ρ0² ∇_i W_ij, which pushes them apart and
     conserves their momentum (the aim of the dynamic stabilisation of Tsuruta et al. 2013)."""
-    for i in prange(n):
+    for i in prange(rows):
         sx = 0.0
         sy = 0.0
         lxx = 0.0

@@ -117,7 +117,7 @@ class Writer:
         self._var("gauge_elevation", "f8", ("sample", "gauge"), "m",
                   "free-surface elevation above the still-water level at the gauge")
         self._steps = []
-        self.n = {"time": 0, "step": 0, "sample": 0}
+        self.records = {"time": 0, "step": 0, "sample": 0}
 
     @classmethod
     def reopen(cls, path, counts):
@@ -131,13 +131,13 @@ class Writer:
             raise SceneError(f"--resume: cannot open {path} ({err})") from None
         self.ds.setncatts({"status": "running", "history": f"{self.ds.history}\n{_history_line()}"})
         self._steps = []
-        self.n = dict(counts)
+        self.records = dict(counts)
         return self
 
     def counts(self):
         """Records written so far along each growing dimension (all flushed)."""
         self.flush()
-        return dict(self.n)
+        return dict(self.records)
 
     def _var(self, name, dtype, dims, units, long_name, zlib=False, chunksizes=None, **attrs):
         var = self.ds.createVariable(name, dtype, dims, zlib=zlib, chunksizes=chunksizes)
@@ -145,8 +145,8 @@ class Writer:
         return var
 
     def fields(self, t, particles, surface):
-        k = self.n["time"]
-        self.n["time"] += 1
+        k = self.records["time"]
+        self.records["time"] += 1
         self.ds["time"][k] = t
         for name in ("x", "y", "u", "v", "p", "rho"):
             self.ds[name][:, k] = getattr(particles, name)
@@ -157,8 +157,8 @@ class Writer:
         self._steps.append(values)
 
     def sample(self, gauge_elevation, **values):
-        k = self.n["sample"]
-        self.n["sample"] += 1
+        k = self.records["sample"]
+        self.records["sample"] += 1
         for name, value in values.items():
             self.ds[name][k] = value
         self.ds["gauge_elevation"][k, :] = gauge_elevation
@@ -166,10 +166,10 @@ class Writer:
 
     def flush(self):
         if self._steps:
-            k = self.n["step"]
+            k = self.records["step"]
             for name in STEP_SERIES:
                 self.ds[name][k:k + len(self._steps)] = np.array([s[name] for s in self._steps])
-            self.n["step"] += len(self._steps)
+            self.records["step"] += len(self._steps)
             self._steps = []
         self.ds.sync()
 

@@ -7,21 +7,27 @@ step; elsewhere (15). Inside, the predictor gains the friction
 """
 
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from isph.jit import jit, pjit, prange
 from isph.theory import forchheimer, permeability
 
-def friction_coefficients(block, nu):
-    """(a, b) of the friction −(a + b|u|)u in (17): a = ν n/k_p, b = c_f n²/√k_p."""
-    n = block.porosity
+
+def block_permeability(block):
+    """k_p of a porous block: (18) from its grain diameter, or its given permeability."""
     if block.grain_diameter:
-        k_p = permeability(n, block.grain_diameter)
-        c_f = forchheimer(n, block.grain_diameter, k_p)
-    else:
-        k_p, c_f = block.permeability, block.forchheimer
-    return nu * n / k_p, c_f * n * n / math.sqrt(k_p)
+        return permeability(block.porosity, block.grain_diameter)
+    return block.permeability
+
+
+def friction_coefficients(block, nu):
+    """(a, b) of the friction −(a + b|u|)u in (17): a = ν n/k_p, b = c_f n²/√k_p, with c_f from
+    (19) when the block gives its grain diameter."""
+    porosity, k_p = block.porosity, block_permeability(block)
+    c_f = forchheimer(porosity, block.grain_diameter, k_p) if block.grain_diameter else block.forchheimer
+    return nu * porosity / k_p, c_f * porosity * porosity / math.sqrt(k_p)
 
 
 def explicit_limit(a, b, speed):
@@ -52,14 +58,13 @@ def apply_drag(nf, u, v, a, b, dt, exact):
 
 
 def classify(x, y, blocks, coefficients):
-    """Per particle: porosity n (1 in water) and the friction coefficients a, b (0 in water)."""
-    n = np.ones(x.size)
+    """Per particle: the friction coefficients a, b (0 in water)."""
     a = np.zeros(x.size)
     b = np.zeros(x.size)
     for block, (ak, bk) in zip(blocks, coefficients):
         inside = (x > block.x0) & (x < block.x1) & (y > block.y0) & (y < block.y1)
-        n[inside], a[inside], b[inside] = block.porosity, ak, bk
-    return n, a, b
+        a[inside], b[inside] = ak, bk
+    return a, b
 
 
 @jit
@@ -91,18 +96,33 @@ def window_average(x, p, half_width):
     return out
 
 
-# Stages (see isph.stepper): put into a scene's step by isph.build only when it has porous blocks.
+@dataclass
+class PorousBed:
+    """What the porous stages share: each block's friction coefficients, and per fluid particle
+    the friction it feels now and its interface pairs (22)-(24)."""
+
+    friction: list  # (a, b) of each block, `friction_coefficients`
+    drag_a: np.ndarray = None
+    drag_b: np.ndarray = None
+    interface_pairs: list = field(default_factory=list)  # per block: (upper, lower) particle indices
+
+    @classmethod
+    def of(cls, scene):
+        nu = scene.water.viscosity / scene.water.density
+        return cls([friction_coefficients(b, nu) for b in scene.porous])
+
+
+# Stages (isph.stepper): put into a scene's step by isph.build only when it has porous blocks.
 
 def porous_media(s):
-    """Which particles are inside a porous block now, with their porosity and friction."""
-    P, nf, w = s.particles, s.n_fluid, s.work
-    w["porosity"], w["drag_a"], w["drag_b"] = classify(P.x[:nf], P.y[:nf], s.scene.porous, w["friction"])
+    """Which fluid particles are inside a porous block now, and their friction."""
+    P, nf, bed = s.particles, s.n_fluid, s.porous
+    bed.drag_a, bed.drag_b = classify(P.x[:nf], P.y[:nf], s.scene.porous, bed.friction)
 
 
 def porous_drag(s):
     """The friction of (17) on the predicted velocity, exactly or by explicit Euler over Δt."""
-    w = s.work
-    apply_drag(s.n_fluid, s.us, s.vs, w["drag_a"], w["drag_b"], s.dt, s.scene.numerics.drag == "exact")
+    apply_drag(s.n_fluid, s.us, s.vs, s.porous.drag_a, s.porous.drag_b, s.dt, s.scene.numerics.drag == "exact")
 
 
 def _half_layers(s, block):
@@ -110,7 +130,7 @@ def _half_layers(s, block):
     side of the block's top face y1, within its x extent, at r_t."""
     P, nf = s.particles, s.n_fluid
     x, y = P.x[:nf], P.y[:nf]
-    half = 0.5 * s.work["interface_width"]
+    half = 0.5 * s.scene.interface.width
     across = (x > block.x0) & (x < block.x1)
     upper = np.flatnonzero(across & (y >= block.y1) & (y < block.y1 + half))
     lower = np.flatnonzero(across & (y < block.y1) & (y >= block.y1 - half))
@@ -120,22 +140,22 @@ def _half_layers(s, block):
 def interface_velocity(s):
     """(22), (23): each upper half-layer particle takes n times the predicted velocity of its
     equivalent particle in the lower half-layer; the pairs are kept for (24)."""
-    P, w = s.particles, s.work
-    w["interface_pairs"] = []
+    P, bed = s.particles, s.porous
+    bed.interface_pairs = []
     for block in s.scene.porous:
         upper, lower = _half_layers(s, block)
-        eq = equivalents(P.x[upper], P.y[upper], P.x[lower], P.y[lower], 0.5 * w["search_width"])
+        eq = equivalents(P.x[upper], P.y[upper], P.x[lower], P.y[lower], 0.5 * s.scene.interface.search_width)
         found = eq >= 0
         i, j = upper[found], lower[eq[found]]
         s.us[i] = block.porosity * s.us[j]
         s.vs[i] = block.porosity * s.vs[j]
-        w["interface_pairs"].append((i, j))
+        bed.interface_pairs.append((i, j))
 
 
 def interface_pressure(s):
     """(24) with the viscous part dropped (μ ∂v/∂y ≪ p): p_w = p_p across the layer."""
     p = s.particles.p
-    for i, j in s.work["interface_pairs"]:
+    for i, j in s.porous.interface_pairs:
         p[i] = p[j]
 
 
@@ -149,10 +169,3 @@ def averaged_interface_pressure(s):
                                & ~s.surface[:nf])
         layer = layer[np.argsort(x[layer], kind="stable")]
         P.p[layer] = window_average(x[layer], P.p[layer], 2 * dr)
-
-
-def porous_work(scene):
-    """The arrays and constants the porous stages share, for State.work."""
-    nu = scene.water.viscosity / scene.water.density
-    return {"friction": [friction_coefficients(b, nu) for b in scene.porous],
-            "interface_width": scene.interface.width, "search_width": scene.interface.search_width}

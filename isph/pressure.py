@@ -4,7 +4,7 @@
 ∇·(∇p/ρ)_i = Σ_j 8 m_j/(ρ_i + ρ_j)² · r_ij·∇_i W_ij/(|r_ij|² + η²) · (p_i − p_j).
 Multiplying row i by −m_i makes the matrix symmetric positive definite:
 K_ij = −8 m_i m_j F_ij/(ρ_i + ρ_j)² ≥ 0, Σ_j K_ij (p_i − p_j) = m_i (ρ*_i − ρ0)/(ρ*_i Δt²).
-Unknowns are the fluid and wall particles (rows 0..n-1); free-surface particles (20) are
+Unknowns are the fluid and wall particles (rows 0..rows-1); free-surface particles (20) are
 identity rows with p = 0, and their columns drop out of the other rows.
 """
 
@@ -20,7 +20,7 @@ from isph.jit import pjit, prange
 
 
 @pjit
-def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
+def assemble(rows, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
     """CSR arrays (indptr, indices: int32; data; the diagonal first in each row) and right-hand
     side of the symmetric PPE.
 
@@ -28,20 +28,20 @@ def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
     velocity-divergence source of Cummins & Rudman (1999) (Asai et al. 2012 use α ≈ 0.01),
     with ∇·u*_i = −(1/ρ_i) Σ_j m_j (u*_i − u*_j)·∇_i W_ij.
     """
-    count = np.zeros(n + 1, np.int64)
-    for i in prange(n):
+    count = np.zeros(rows + 1, np.int64)
+    for i in prange(rows):
         c = 1
         if not surface[i]:
             for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
                 j = np.uint32(nbr[k])
-                if j < n and not surface[j] and f[k] != 0.0:  # f = 0: a skin pair (isph.neighbours)
+                if j < rows and not surface[j] and f[k] != 0.0:  # f = 0: a skin pair (isph.neighbours)
                     c += 1
         count[i + 1] = c
     indptr = np.cumsum(count).astype(np.int32)
-    indices = np.empty(indptr[n], np.int32)
-    data = np.empty(indptr[n])
-    b = np.zeros(n)
-    for i in prange(n):
+    indices = np.empty(indptr[rows], np.int32)
+    data = np.empty(indptr[rows])
+    b = np.zeros(rows)
+    for i in prange(rows):
         s = indptr[i]
         indices[s] = i
         if surface[i]:
@@ -53,7 +53,7 @@ def assemble(n, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
             j = np.uint32(nbr[k])
             div -= m[j] * ((us[i] - us[j]) * gx[k] + (vs[i] - vs[j]) * gy[k])
-            if j < n and f[k] != 0.0:
+            if j < rows and f[k] != 0.0:
                 kij = -8.0 * m[i] * m[j] * f[k] / (rho[i] + rho[j]) ** 2
                 diag += kij
                 if not surface[j]:
@@ -77,24 +77,26 @@ class SolveReport:
 class PressureSolver:
     """Assembles and solves the PPE each step with one method: "amg" (CG preconditioned by a
     reused smoothed-aggregation hierarchy, isph.amg), "cg" (CG with a Jacobi preconditioner) or
-    "direct" (SuperLU), warm-started from the last pressure."""
+    "direct" (SuperLU), warm-started from the last pressure; ``report`` is the latest solve's."""
 
     def __init__(self, method, rtol, max_iterations):
         self.method, self.rtol, self.max_iterations = method, rtol, max_iterations
         self.amg = AMGSolver() if method == "amg" else None
+        self.report = None
 
-    def solve(self, n, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p, p_surface=0.0):
-        """Pressure for rows 0..n-1 into p[:n]; free-surface rows get exactly ``p_surface``. Each
-        row's off-diagonal entries plus its free-surface neighbours' sum to minus its diagonal, so
-        the solution with the surface at p_surface is the one with it at 0, plus p_surface."""
+    def solve(self, rows, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p, p_surface=0.0):
+        """Pressure for rows 0..rows-1 into p[:rows]; free-surface rows get exactly ``p_surface``.
+        Each row's off-diagonal entries plus its free-surface neighbours' sum to minus its
+        diagonal, so the solution with the surface at p_surface is the one with it at 0, plus
+        p_surface. Returns the `SolveReport`, also kept as ``report``."""
         t0 = time.perf_counter()
-        indptr, indices, data, b = assemble(n, m, rho, rho0, dt, surface, pairs.ptr, pairs.nbr,
+        indptr, indices, data, b = assemble(rows, m, rho, rho0, dt, surface, pairs.ptr, pairs.nbr,
                                             pairs.f, pairs.gx, pairs.gy, us, vs, alpha)
         t1 = time.perf_counter()
-        x = p[:n]  # a view: the solvers update p in place
+        x = p[:rows]  # a view: the solvers update p in place
         x -= p_surface
-        x[surface[:n]] = 0.0
-        A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
+        x[surface[:rows]] = 0.0
+        A = sp.csr_matrix((data, indices, indptr), shape=(rows, rows))
         if self.method == "cg":
             iterations, residual = pcg_jacobi(A, b, x, self.rtol, self.max_iterations)
         elif self.method == "amg":
@@ -104,4 +106,5 @@ class PressureSolver:
             iterations = 1
             residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
         x += p_surface
-        return SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)
+        self.report = SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)
+        return self.report

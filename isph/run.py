@@ -12,22 +12,23 @@ import numpy as np
 from isph import checkpoint
 from isph.build import build
 from isph.output import Writer
+from isph.health import Unstable
 from isph.scene import SceneError
-from isph.stepper import Unstable
 from isph.surface import crest, surface_height
 
 
-def _speed_max(state):
+def speed_max(state):
+    """Largest fluid speed (m/s)."""
     P, nf = state.particles, state.n_fluid
     return float(np.sqrt(np.max(P.u[:nf] ** 2 + P.v[:nf] ** 2)))
 
 
 def time_step(scene, u_max):
     """Fixed Δt, or the adaptive (21) Δt = C dr / u_max, at most dt_max."""
-    n = scene.numerics
-    if n.dt:
-        return n.dt
-    return min(n.courant * n.dr / u_max, n.dt_max) if u_max > 0 else n.dt_max
+    numerics = scene.numerics
+    if numerics.dt:
+        return numerics.dt
+    return min(numerics.courant * numerics.dr / u_max, numerics.dt_max) if u_max > 0 else numerics.dt_max
 
 
 def _step_towards(remaining, dt):
@@ -63,17 +64,13 @@ def _sample(writer, state):
     gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel) - level
     volume = float(np.sum(P.m[:nf] / P.rho[:nf]))
     writer.sample(gauges, sample_time=state.t, crest_height=height, crest_x=position,
-                  fluid_volume=volume, max_speed=_speed_max(state))
-
-
-def _surface_flags(state):
-    return state.surface if state.surface is not None else np.zeros(state.particles.n, bool)
+                  fluid_volume=volume, max_speed=speed_max(state))
 
 
 def _start(scene, path):
     state, stepper = build(scene)
     writer = Writer(path, scene, state.particles, scene.output.gauges)
-    writer.fields(0.0, state.particles, _surface_flags(state))
+    writer.fields(0.0, state.particles, state.surface)
     _sample(writer, state)
     return Loop(scene.to_json(), stepper, list(scene.output.times), scene.output.interval), writer
 
@@ -101,22 +98,23 @@ def simulate(scene, path, progress=None, resume=False, checkpoint_every=60.0):
     if resume and resumed is None:
         print(f"{path}: no checkpoint to resume from; starting at t = 0", file=sys.stderr)
     loop, writer = resumed or _start(scene, path)
-    state, stepper, n = loop.state, loop.stepper, scene.numerics
+    state, stepper, numerics = loop.state, loop.stepper, scene.numerics
     t_start = time.perf_counter()  # wall time since then is not yet in loop.wall_before
     wall = loop.wall_before
     try:
-        while state.t < n.t_end * (1 - 1e-12):
-            dt = _step_towards(min([n.t_end] + loop.outputs[:1]) - state.t, time_step(scene, _speed_max(state)))
+        while state.t < numerics.t_end * (1 - 1e-12):
+            dt = _step_towards(min([numerics.t_end] + loop.outputs[:1]) - state.t, time_step(scene, speed_max(state)))
             stepper.step(dt)
-            courant = dt * _speed_max(state) / n.dr
+            courant = dt * speed_max(state) / numerics.dr
             loop.courant_max = max(loop.courant_max, courant)
-            loop.violations += courant > n.courant
+            loop.violations += courant > numerics.courant
             wall = loop.wall_before + time.perf_counter() - t_start
-            writer.step(step_time=state.t, dt=dt, courant=courant, ppe_iterations=state.ppe.iterations,
-                        ppe_residual=state.ppe.residual, wall_time=wall,
-                        wall_contacts=state.work["wall_contacts"])
+            ppe = state.pressure.report
+            writer.step(step_time=state.t, dt=dt, courant=courant, ppe_iterations=ppe.iterations,
+                        ppe_residual=ppe.residual, wall_time=wall,
+                        wall_contacts=state.walls.held if state.walls else 0)
             if loop.outputs and state.t >= loop.outputs[0] * (1 - 1e-12):
-                writer.fields(state.t, state.particles, _surface_flags(state))
+                writer.fields(state.t, state.particles, state.surface)
                 loop.outputs.pop(0)
             if state.t >= loop.next_sample * (1 - 1e-9):
                 _sample(writer, state)

@@ -105,6 +105,11 @@ class Numerics:
     max_iterations: int = _spec("iterations allowed to the pressure solve", 2000, ge=1)
     max_speed: float = _spec("speed that stops the run as unstable (m/s); 0: 10√(g·tank.height)", 0.0, ge=0.0)
 
+    @property
+    def h(self):
+        """Smoothing length (m)."""
+        return self.h_over_dr * self.dr
+
 
 @dataclass(frozen=True)
 class Output:
@@ -138,6 +143,12 @@ class Scene:
 
     def to_json(self):
         return json.dumps(self.to_dict(), sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text):
+        """The scene `to_json` wrote (as a result file stores it), checked and resolved again."""
+        raw = json.loads(text)
+        return parse_scene(raw, name=raw.pop("name"))
 
 
 SECTIONS = {"tank": Tank, "water": Water, "numerics": Numerics, "initial": Initial, "output": Output,

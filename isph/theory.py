@@ -25,8 +25,7 @@ D0_MM = 10.0  # d0 of (18), in mm: reproduces the paper's k_p = 0.102e-7 m², c_
 
 def permeability(porosity, grain_diameter):
     """(18) k_p = 1.643e-7 [d(mm)/d0]^1.57 n³/(1 − n)² (m²)."""
-    n = porosity
-    return 1.643e-7 * (1000.0 * grain_diameter / D0_MM) ** 1.57 * n**3 / (1.0 - n) ** 2
+    return 1.643e-7 * (1000.0 * grain_diameter / D0_MM) ** 1.57 * porosity**3 / (1.0 - porosity) ** 2
 
 
 def forchheimer(porosity, grain_diameter, k_p):

@@ -54,7 +54,7 @@ def test_porous_figures_7_to_10():
     for t in (0.1, 0.7):  # Fig. 8 averages five snapshots around each time
         X, Y, p, hydro, used = time_averaged_pressure(ds, t)
         assert used.size == 5
-        water = Y < ds.attrs["scene"]["water"]["level"] - 0.05
+        water = Y < ds.attrs["scene"].water.level - 0.05
         assert np.isfinite(p[water]).all()
     assert profile(ds, 0.4)[2] == pytest.approx(0.4)  # Fig. 9's snapshot
     v = summary("solitary_porous")["porous"]
@@ -102,7 +102,7 @@ def test_runs_of_the_same_scene_hold_the_same_data():
     by_scene = {}
     for path in sorted((RESULTS / "runs").glob("*.nc")):
         ds = open_result(path)
-        by_scene.setdefault(json.dumps(ds.attrs["scene"], sort_keys=True), []).append(ds)
+        by_scene.setdefault(ds.attrs["scene"].to_json(), []).append(ds)
     groups = [g for g in by_scene.values() if len(g) > 1]
     assert groups, "the config should sweep through at least one default value"
     for first, *others in groups:
@@ -112,7 +112,7 @@ def test_runs_of_the_same_scene_hold_the_same_data():
 
 def test_every_simulated_run_has_its_rule_time():
     """The reproduce page's table of rule times: one benchmark per simulated (not copied) run."""
-    scenes = {json.dumps(open_result(p).attrs["scene"], sort_keys=True) for p in (RESULTS / "runs").glob("*.nc")}
+    scenes = {open_result(p).attrs["scene"].to_json() for p in (RESULTS / "runs").glob("*.nc")}
     timed = [f for f in (RESULTS / "benchmarks").glob("*.tsv") if f.stem != "tables"]
     assert len(timed) >= len(scenes)
     assert (RESULTS / "benchmarks" / "tables.tsv").is_file()
@@ -167,8 +167,8 @@ def test_hydrostatic_tank_figure():
         sc = ds.attrs["scene"]
         assert ds["max_speed"].attrs["units"] == "m s-1"
         t = ds["sample_time"].values
-        assert t[-1] == pytest.approx(sc["numerics"]["t_end"])
-        speed = ds["max_speed"].values / np.sqrt(sc["water"]["gravity"] * sc["water"]["level"])
+        assert t[-1] == pytest.approx(sc.numerics.t_end)
+        speed = ds["max_speed"].values / np.sqrt(sc.water.gravity * sc.water.level)
         assert np.isfinite(speed).all()
         assert f"{label}: max |u| / √(g d) {100 * speed[-1]:.2f} % at t = {t[-1]:.1f} s" in html
         if name == "still_tank":

@@ -142,7 +142,7 @@ def test_a_pair_pressed_together_on_the_surface_stays_surface():
 
 
 def test_rest_volume_divergence_on_a_lattice():
-    """The values the interior test's threshold 1.9 is set against (isph.stepper.density_and_surface):
+    """The values the interior test's threshold 1.9 is set against (README, the numerical method):
     with the rest volumes m_j/ρ0, ∇·r is 2.02 inside the lattice, 1.90 one row under its flat top and
     1.28 on it (cubic spline, h = 1.3 dr; lattice sums, to 0.5 %)."""
     x, y, _, _, inner = lattice()
@@ -175,7 +175,7 @@ def test_stretched_water_is_surface_only_at_its_top(scenes, interior_divergence)
     state, _ = build(scene)
     P, nf = state.particles, state.n_fluid
     state.xs, state.ys = 1.012 * P.x, 1.012 * P.y
-    stepper._pairs_at(state, state.xs, state.ys)
+    state.neighbours.update(state.xs, state.ys)
     stepper.density_and_surface(state)
     deep = state.ys[:nf] < 1.012 * (scene.water.level - 3 * scene.numerics.dr)
     top = state.ys[:nf] > 1.012 * (scene.water.level - scene.numerics.dr)

@@ -54,18 +54,18 @@ def test_seepage_velocity_follows_darcys_law(darcy):
     """Mean vertical velocity of the particles in the middle of the plug against K i / n, with
     i = (plug + water above it)/plug read from the gauge; within 5 % at every output time."""
     sc = darcy.attrs["scene"]
-    plug = sc["porous"][0]
-    n, L = plug["porosity"], plug["y1"] - plug["y0"]
-    K = hydraulic_conductivity(plug["permeability"], sc["water"]["viscosity"] / sc["water"]["density"],
-                               sc["water"]["gravity"])
+    plug = sc.porous[0]
+    n, L = plug.porosity, plug.y1 - plug.y0
+    K = hydraulic_conductivity(plug.permeability, sc.water.viscosity / sc.water.density,
+                               sc.water.gravity)
     fluid = darcy["kind"].values == 0
     samples = darcy["sample_time"].values
     for k in range(1, darcy.sizes["time"]):
         snap = darcy.isel(time=k)
         y, v = snap["y"].values[fluid], snap["v"].values[fluid]
-        middle = (y > plug["y0"] + 0.25 * L) & (y < plug["y1"] - 0.25 * L)
+        middle = (y > plug.y0 + 0.25 * L) & (y < plug.y1 - 0.25 * L)
         surface = darcy["gauge_elevation"].values[np.argmin(np.abs(samples - float(snap["time"]))), 0]
-        gradient = (L + surface - plug["y1"]) / L
+        gradient = (L + surface - plug.y1) / L
         assert -v[middle].mean() == pytest.approx(K * gradient / n, rel=0.05)
 
 
@@ -80,13 +80,13 @@ def test_porous_run_keeps_every_particle_in_the_tank(tmp_path, scenes):
     assert proc.returncode == 0, proc.stderr
     ds = open_result(out)
     sc = ds.attrs["scene"]
-    bed = sc["porous"][0]
+    bed = sc.porous[0]
     fluid = ds["kind"].values == 0
     inside_bed = []
     for k in range(ds.sizes["time"]):
         snap = ds.isel(time=k)
         x, y = snap["x"].values[fluid], snap["y"].values[fluid]
         assert np.all(np.isfinite(x) & np.isfinite(y))
-        assert np.all((x > 0) & (x < sc["tank"]["length"]) & (y > 0))
-        inside_bed.append(np.count_nonzero(y < bed["y1"]))
-    assert abs(inside_bed[-1] - inside_bed[0]) < sc["tank"]["length"] / sc["numerics"]["dr"]
+        assert np.all((x > 0) & (x < sc.tank.length) & (y > 0))
+        inside_bed.append(np.count_nonzero(y < bed.y1))
+    assert abs(inside_bed[-1] - inside_bed[0]) < sc.tank.length / sc.numerics.dr

@@ -45,7 +45,7 @@ def coarse_wave(tmp_path_factory, scenes):
 def test_hydrostatic_tank_keeps_its_particles_in_the_tank(still):
     last = still.isel(time=-1)
     fluid = still["kind"].values == 0
-    L, H = still.attrs["scene"]["tank"]["length"], still.attrs["scene"]["tank"]["height"]
+    L, H = still.attrs["scene"].tank.length, still.attrs["scene"].tank.height
     x, y = last["x"].values[fluid], last["y"].values[fluid]
     assert np.all((x > 0) & (x < L) & (y > 0) & (y < H))
     assert float(last["time"]) == pytest.approx(1.0)
@@ -54,9 +54,9 @@ def test_hydrostatic_tank_keeps_its_particles_in_the_tank(still):
 def test_hydrostatic_bed_pressure_within_2_percent(still):
     """Issue 2's bar; measured 1959 Pa against ρ g d = 1960 Pa after 1 s. The bed pressure is the
     mean over the middle 80 % of the bed. With the paper's p = 0 on the surface particles it would
-    be ρ0 g (d − dr/2) = 1911 Pa, outside the bar (isph.stepper.surface_pressure)."""
+    be ρ0 g (d − dr/2) = 1911 Pa, outside the bar (isph.build.surface_pressure)."""
     sc = still.attrs["scene"]
-    expected = sc["water"]["density"] * sc["water"]["gravity"] * sc["water"]["level"]
+    expected = sc.water.density * sc.water.gravity * sc.water.level
     assert bed_pressure(still, 1.0) == pytest.approx(expected, rel=0.02)
 
 
@@ -67,7 +67,7 @@ def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
     last = still.isel(time=-1)
     fluid = still["kind"].values == 0
     speed = np.hypot(last["u"].values[fluid], last["v"].values[fluid])
-    assert speed.max() < 0.01 * np.sqrt(sc["water"]["gravity"] * sc["water"]["level"])
+    assert speed.max() < 0.01 * np.sqrt(sc.water.gravity * sc.water.level)
 
 
 def test_coarse_solitary_wave_celerity(coarse_wave):
@@ -90,9 +90,9 @@ def test_output_layout_and_provenance(coarse_wave, tmp_path):
     for name, var in ds.variables.items():
         assert "units" in var.attrs and "long_name" in var.attrs, name
     times = ds["time"].values
-    assert times[0] == 0.0 and np.allclose(times[1:], ds.attrs["scene"]["output"]["times"])
-    assert ds.attrs["scene"]["numerics"]["dr"] == 0.02
-    assert np.all(ds["ppe_residual"].values <= ds.attrs["scene"]["numerics"]["tolerance"] * 1.0001)
+    assert times[0] == 0.0 and np.allclose(times[1:], ds.attrs["scene"].output.times)
+    assert ds.attrs["scene"].numerics.dr == 0.02
+    assert np.all(ds["ppe_residual"].values <= ds.attrs["scene"].numerics.tolerance * 1.0001)
     assert ds.sizes["step"] == at["steps"]
 
 

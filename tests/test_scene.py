@@ -82,3 +82,13 @@ def test_cli_missing_scene_file_exits_2_and_writes_nothing(tmp_path):
     proc = run_cli(tmp_path / "nope.toml", out)
     assert proc.returncode == 2 and "no such scene file" in proc.stderr and proc.stderr.count("\n") == 1
     assert not out.exists()
+
+
+def test_a_result_files_scene_reads_back_as_the_same_scene(scenes):
+    """`Scene.from_json` of what a result file stores gives the resolved scene it was run with."""
+    from isph.scene import Scene
+
+    for path in sorted(scenes.glob("*.toml")):
+        scene = load_scene(path, ["numerics.tolerance=1e-5"])
+        again = Scene.from_json(scene.to_json())
+        assert again == scene and again.numerics.tolerance == 1e-5 and again.name == path.stem

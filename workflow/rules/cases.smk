@@ -14,8 +14,8 @@ rule run:
     wildcard_constraints:
         run=one_of(SIMULATED),
     priority: lambda w: cost(w.run)
-    # one thread a run: two single-threaded runs side by side do 1.5× the work of one run on two
-    # threads (measured: 9.7 s for two vs 6.4 s for one, rigid scene, dr = 0.01 m, 0.3 s)
+    # one thread a run: two single-threaded runs side by side do more work than one on two threads
+    # (README, Speed)
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} isph run {input.scene} -o {output} {params.sets} > {log} 2>&1 || [ $? -eq 3 ]"

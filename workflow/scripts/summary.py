@@ -9,7 +9,7 @@ from isph.analysis import (open_result, porous_validation, rigid_validation, sub
 def summarise(path, rigid_path=None):
     ds = open_result(path)
     at, sc = ds.attrs, ds.attrs["scene"]
-    out = {"status": at["status"], "failure": at.get("failure"), "scene": sc,
+    out = {"status": at["status"], "failure": at.get("failure"), "scene": sc.to_dict(),
            "particles": int(at["n_particles"]), "steps": int(at.get("steps", 0)),
            "wall_seconds": float(at.get("wall_seconds", 0.0)),
            "particle_steps": int(at.get("particle_steps", 0)),
@@ -18,9 +18,9 @@ def summarise(path, rigid_path=None):
            "wall_contacts": int(ds["wall_contacts"].values.sum()),
            "ppe_iterations_mean": float(ds["ppe_iterations"].mean()),
            "water_level": water_level(ds), "submerged_surface": submerged_surface(ds)}
-    if at["status"] == "complete" and sc["initial"]["kind"] == "solitary":
+    if at["status"] == "complete" and sc.initial.kind == "solitary":
         out["rigid"] = rigid_validation(ds)
-        if sc["porous"]:
+        if sc.porous:
             out["porous"] = porous_validation(ds, open_result(rigid_path) if rigid_path else None)
     return out
 

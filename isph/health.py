@@ -1,0 +1,46 @@
+"""The run's health: a step that leaves a non-finite value, a particle out of the tank or a speed
+above the bound stops the run with a one-line message saying when, where and why."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+class Unstable(RuntimeError):
+    """The run cannot go on; the message says when, where and why in one line."""
+
+
+@dataclass
+class Health:
+    max_speed: float  # m/s: a faster fluid particle stops the run (numerics.max_speed)
+
+
+def health_check(s):
+    """Stop at the first NaN, particle outside the tank, or speed above the bound."""
+    P, nf = s.particles, s.n_fluid
+    speed = np.hypot(P.u[:nf], P.v[:nf])
+    bad = np.flatnonzero(~np.isfinite(speed) | ~np.isfinite(P.p[:nf]))
+    if bad.size:
+        raise Unstable(f"{_when(s)}: particle {bad[0]} at ({P.x[bad[0]]:.4f}, {P.y[bad[0]]:.4f}) m has a "
+                       "non-finite velocity or pressure")
+    bound = s.health.max_speed
+    fast = np.flatnonzero(speed > bound)
+    if fast.size:
+        i = fast[np.argmax(speed[fast])]
+        raise Unstable(f"{_when(s)}: particle {i} at ({P.x[i]:.4f}, {P.y[i]:.4f}) m moves at {speed[i]:.3g} m/s, "
+                       f"above the bound {bound:.3g} m/s")
+    inside_or_fail(s, P.x, P.y, "position")
+
+
+def inside_or_fail(s, x, y, what, margin=0.0):
+    """Fail if a fluid particle is not inside the tank (shrunk by ``margin``; < 0 widens it)."""
+    nf, L, H = s.n_fluid, s.scene.tank.length, s.scene.tank.height
+    xf, yf = x[:nf], y[:nf]
+    out = np.flatnonzero(~((xf > margin) & (xf < L - margin) & (yf > margin) & (yf < H - margin)))
+    if out.size:
+        i = out[0]
+        raise Unstable(f"{_when(s)}: particle {i} left the tank ({what} ({xf[i]:.4f}, {yf[i]:.4f}) m)")
+
+
+def _when(s):
+    return f"step {s.step}, t = {s.t:.4f} s"
