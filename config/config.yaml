@@ -7,6 +7,7 @@ cases:                       # run name: scene file
   still_tank: data/scenes/still_tank.toml
   darcy_column: data/scenes/darcy_column.toml
   dam_break_porous: data/scenes/dam_break_porous.toml
+  dam_break_obstacle: data/scenes/dam_break_obstacle.toml
 
 overrides: []                # --set values given to every run
 
@@ -97,6 +98,24 @@ sweeps:
                 "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
   dam_break_no_wall_contact:  # the dam break without the wall_contact stage
     cases: [dam_break_porous]
+    key: numerics.wall_contact
+    values: ["false"]
+  # The impact on a solid block (dr = 0.01 m but where said): the block's height, the column's
+  # height, the spacing, and the block without the wall_contact stage that holds fluid out of it
+  obstacle_height:
+    cases: [dam_break_obstacle]
+    key: solids.y1
+    values: [0.05, 0.1, 0.2, 0.3]
+  column_height:
+    cases: [dam_break_obstacle]
+    key: water_blocks.y1
+    values: [0.2, 0.4, 0.6]
+  obstacle_dr:
+    cases: [dam_break_obstacle]
+    key: numerics.dr
+    values: [0.01, 0.005]
+  obstacle_no_wall_contact:
+    cases: [dam_break_obstacle]
     key: numerics.wall_contact
     values: ["false"]
   # Remedies: each default against its alternative, both beds (dr = 0.02 m but where said)

@@ -3,6 +3,9 @@ cases:
   solitary_rigid: data/scenes/solitary_rigid.toml
   solitary_porous: data/scenes/solitary_porous.toml
   still_tank: data/scenes/still_tank.toml
+  dam_break_obstacle:        # its 0.04 m of water needs dr <= 0.01 m (four particles across)
+    scene: data/scenes/dam_break_obstacle.toml
+    overrides: ["numerics.dr=0.01"]
 
 overrides: ["numerics.dr=0.02"]  # the paper's Δt = 0.001 s, as the validation page's bars assume
 

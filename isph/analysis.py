@@ -84,6 +84,25 @@ def submerged_surface(ds, depth=3.0):
     return {"time": ds["time"].values.tolist(), "count": counts, "depth_over_dr": depth}
 
 
+def inside_solids(ds):
+    """The fluid particles inside any of the scene's solid blocks at each field output time."""
+    solids = ds.attrs["scene"].solids
+    fluid = ds["kind"].values == 0
+    counts = []
+    for k in range(ds.sizes["time"]):
+        snap = ds.isel(time=k)
+        x, y = snap["x"].values[fluid], snap["y"].values[fluid]
+        counts.append(int(sum(np.count_nonzero((x > b.x0) & (x < b.x1) & (y > b.y0) & (y < b.y1))
+                              for b in solids)))
+    return {"time": ds["time"].values.tolist(), "count": counts}
+
+
+def water_volume_change(ds):
+    """Largest |V/V(0) − 1| of the sampled water volume (`water_volume`), in per cent."""
+    volume = ds["water_volume"].values
+    return float(100.0 * np.max(np.abs(volume / volume[0] - 1.0)))
+
+
 def crest_history(ds, window=VALIDATION_WINDOW):
     """Sample times, crest heights and positions inside ``window``."""
     t = ds["sample_time"].values

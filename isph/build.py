@@ -66,6 +66,6 @@ def build(scene):
         surface_pressure=surface_pressure(scene), health=Health(max_speed),
         xs=P.x.copy(), ys=P.y.copy(), us=P.u.copy(), vs=P.v.copy(), ax=np.zeros(P.n), ay=np.zeros(P.n),
         surface=np.zeros(P.n, bool), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
-        wet=np.ones(P.n, bool), walls=walls.WallContact() if numerics.wall_contact else None,
+        wet=np.ones(P.n, bool), walls=walls.WallContact(walls.solid_boxes(scene)) if numerics.wall_contact else None,
         porous=porous.PorousBed.of(scene) if scene.porous else None)
     return state, stepper.Stepper(state, stages_for(scene))

@@ -1,5 +1,6 @@
-"""The run's health: a step that leaves a non-finite value, a particle out of the tank or a speed
-above the bound stops the run with a one-line message saying when, where and why."""
+"""The run's health: a step that leaves a non-finite value, a particle out of the tank or inside a
+solid, or a speed above the bound stops the run with a one-line message saying when, where and
+why."""
 
 from dataclasses import dataclass
 
@@ -16,7 +17,8 @@ class Health:
 
 
 def health_check(s):
-    """Stop at the first NaN, particle outside the tank, or speed above the bound."""
+    """Stop at the first NaN, speed above the bound, particle outside the tank or inside one of the
+    scene's solids (named by its index)."""
     P, nf = s.particles, s.n_fluid
     speed = np.hypot(P.u[:nf], P.v[:nf])
     bad = np.flatnonzero(~np.isfinite(speed) | ~np.isfinite(P.p[:nf]))
@@ -30,6 +32,12 @@ def health_check(s):
         raise Unstable(f"{_when(s)}: particle {i} at ({P.x[i]:.4f}, {P.y[i]:.4f}) m moves at {speed[i]:.3g} m/s, "
                        f"above the bound {bound:.3g} m/s")
     inside_or_fail(s, P.x, P.y, "position")
+    x, y = P.x[:nf], P.y[:nf]
+    for k, b in enumerate(s.scene.solids):
+        inside = np.flatnonzero((x > b.x0) & (x < b.x1) & (y > b.y0) & (y < b.y1))
+        if inside.size:
+            i = inside[0]
+            raise Unstable(f"{_when(s)}: particle {i} at ({x[i]:.4f}, {y[i]:.4f}) m is inside solids[{k}]")
 
 
 def inside_or_fail(s, x, y, what, margin=0.0):

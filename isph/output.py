@@ -36,13 +36,15 @@ STEP_SERIES = {
     "ppe_iterations": ("1", "iterations of the pressure solve"),
     "ppe_residual": ("1", "relative residual of the pressure solve"),
     "wall_time": ("s", "wall-clock time since the first step began"),
-    "wall_contacts": ("1", "fluid particles held back at a tank wall in the step"),
+    "wall_contacts": ("1", "fluid particles held back at a solid (a tank wall or a block) in the step"),
 }
 SAMPLE_SERIES = {
     "sample_time": ("s", "time of the sample"),
     "crest_height": ("m", "crest elevation above the still-water level"),
     "crest_x": ("m", "crest position"),
     "fluid_volume": ("m2", "fluid volume Σ m/ρ (per metre of width)"),
+    "water_volume": ("m2", "water volume Σ m/ρ with the free-surface particles, whose kernel sums are "
+                     "truncated, at ρ0 (per metre of width)"),
     "max_speed": ("m s-1", "largest fluid speed"),
 }
 

@@ -63,8 +63,9 @@ def _sample(writer, state):
                         else (np.nan, np.nan))
     gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel) - level
     volume = float(np.sum(P.m[:nf] / P.rho[:nf]))
+    water = float(np.sum(P.m[:nf] / np.where(state.surface[:nf], sc.water.density, P.rho[:nf])))
     writer.sample(gauges, sample_time=state.t, crest_height=height, crest_x=position,
-                  fluid_volume=volume, max_speed=speed_max(state))
+                  fluid_volume=volume, water_volume=water, max_speed=speed_max(state))
 
 
 def _start(scene, path):

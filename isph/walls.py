@@ -1,26 +1,68 @@
-"""The tank's walls hold the water back: fluid particles are kept at least dr/4 inside them.
+"""Solids hold the water back: fluid particles are kept at least dr/4 outside every solid, the
+tank's walls and each of the scene's solid blocks alike.
 
 Near the free surface wall and fluid particles both carry the surface pressure, and the pressure
-alone does not stop a particle from crossing the wall (README, the numerical method)."""
+alone does not stop a particle from crossing a wall (README, the numerical method)."""
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 
 import numpy as np
+
+EXITS = ("left", "right", "bottom", "top")
+
+
+@dataclass(frozen=True)
+class SolidBox:
+    """A solid rectangle (unbounded for the tank's walls) and the faces a particle found in it may
+    leave by: a face against the tank's own walls is no way out."""
+
+    name: str
+    x0: float
+    x1: float
+    y0: float
+    y1: float
+    exits: tuple  # of EXITS
+
+
+def solid_boxes(scene):
+    """The tank's left, right and bottom walls, then ``scene.solids``."""
+    L, inf = scene.tank.length, math.inf
+    boxes = [SolidBox("the tank's left wall", -inf, 0.0, -inf, inf, ("right",)),
+             SolidBox("the tank's right wall", L, inf, -inf, inf, ("left",)),
+             SolidBox("the tank's bottom", -inf, inf, -inf, 0.0, ("top",))]
+    for k, b in enumerate(scene.solids):
+        exits = tuple(face for face, closed in zip(EXITS, (b.x0 <= 0, b.x1 >= L, b.y0 <= 0, False))
+                      if not closed)
+        boxes.append(SolidBox(f"solids[{k}]", b.x0, b.x1, b.y0, b.y1, exits))
+    return boxes
 
 
 @dataclass
 class WallContact:
+    boxes: list = field(default_factory=list)  # `solid_boxes` of the scene
     held: int = 0  # fluid particles held back in the latest step (written to the output)
 
 
 def wall_contact(s):
-    """Keep fluid particles at least dr/4 inside the tank walls x = 0, x = L, y = 0, removing the
-    velocity into the wall."""
-    P, nf, L = s.particles, s.n_fluid, s.scene.tank.length
+    """Move each fluid particle closer than dr/4 to a solid, or inside it, to dr/4 outside the
+    nearest face it may leave by, and remove its velocity into that face."""
+    P, nf = s.particles, s.n_fluid
     gap = 0.25 * s.scene.numerics.dr
     x, y, u, v = P.x[:nf], P.y[:nf], P.u[:nf], P.v[:nf]
-    left, right, bottom = x < gap, x > L - gap, y < gap
-    x[left], u[left] = gap, np.maximum(u[left], 0.0)
-    x[right], u[right] = L - gap, np.minimum(u[right], 0.0)
-    y[bottom], v[bottom] = gap, np.maximum(v[bottom], 0.0)
-    s.walls.held = int(np.count_nonzero(left | right | bottom))
+    held = np.zeros(nf, bool)
+    for box in s.walls.boxes:
+        x0, x1, y0, y1 = box.x0 - gap, box.x1 + gap, box.y0 - gap, box.y1 + gap
+        i = np.flatnonzero((x > x0) & (x < x1) & (y > y0) & (y < y1))
+        if not i.size:
+            continue
+        depth = np.column_stack([x[i] - x0, x1 - x[i], y[i] - y0, y1 - y[i]])
+        depth[:, [face not in box.exits for face in EXITS]] = np.inf
+        face = np.argmin(depth, axis=1)
+        for k, (coordinate, speed, edge, outward) in enumerate(((x, u, x0, -1), (x, u, x1, 1),
+                                                                (y, v, y0, -1), (y, v, y1, 1))):
+            j = i[face == k]
+            coordinate[j] = edge
+            speed[j] = np.maximum(speed[j], 0.0) if outward > 0 else np.minimum(speed[j], 0.0)
+        held[i] = True
+    s.walls.held = int(np.count_nonzero(held))

@@ -18,6 +18,7 @@ STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("still_tank", ()): RIGID,
     ("solitary_porous", ()): POROUS,
     ("dam_break_porous", ()): POROUS,
+    ("dam_break_obstacle", ()): POROUS,
     ("darcy_column", ()): NO_INTERFACE,
     ("solitary_rigid", ("numerics.pressure_gradient=symmetric",)):
         [s if s != "corrected_corrector" else "corrector" for s in RIGID],

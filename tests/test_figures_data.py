@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from isph.analysis import open_result, profile, submerged_surface, time_averaged_pressure
+from isph.analysis import inside_solids, open_result, profile, submerged_surface, time_averaged_pressure
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "results"
@@ -193,3 +193,29 @@ def test_interior_surface_figure():
             assert s["ppe_iterations_mean"] == pytest.approx(its.mean())
             assert (f"at most {max(s['submerged_surface']['count'])} flagged particles more than 3 dr under "
                     f"the surface; {s['ppe_iterations_mean']:.1f} PPE iterations a step") in html
+
+
+def test_dam_break_against_a_block():
+    """Issue 20's bars on the stability page's obstacle section: the case and its dr sweep complete,
+    with no fluid particle inside the block at any output time (counted afresh from the file) and
+    the water volume within 1 % of its start (Σ m/ρ, surface particles at ρ0: the water compresses
+    or expands by less than that); the page prints how every obstacle run ended."""
+    html = (ROOT / "book" / "_build" / "html" / "stability.html").read_text()
+    runs = sorted(p.stem for p in (RESULTS / "runs").glob("*.nc") if "dam_break_obstacle" in p.stem)
+    held = [n for n in runs if n == "dam_break_obstacle" or n.startswith("obstacle_dr__")]
+    assert "dam_break_obstacle" in held
+    for name in held:
+        s = summary(name)
+        ds = open_result(RESULTS / "runs" / f"{name}.nc")
+        assert s["status"] == "complete", (name, s["failure"])
+        assert inside_solids(ds)["count"] == s["inside_solids"]["count"]
+        assert max(s["inside_solids"]["count"]) == 0, name
+        assert s["water_volume_change_percent"] < 1.0, name
+    s = summary("dam_break_obstacle")
+    assert (f"at most 0 fluid particles inside the block at an output; water volume within "
+            f"{s['water_volume_change_percent']:.2f} %") in html
+    for name in runs:
+        if "__" in name:
+            s = summary(name)
+            assert (f"{name.split('__')[-1]}: {s['status']}; at most {max(s['inside_solids']['count'])} inside "
+                    f"the block") in html

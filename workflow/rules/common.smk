@@ -7,17 +7,25 @@ from isph.scene import load_scene
 validate(config, "../schemas/config.schema.yaml")
 
 
+def _case(spec, overrides):
+    """(scene file, --set overrides) of a case: the config's overrides, then the case's own."""
+    if isinstance(spec, str):
+        return spec, list(overrides)
+    return spec["scene"], list(overrides) + spec.get("overrides", [])
+
+
 def _runs(config):
     """Every run: name -> (scene file, --set overrides). Sweep points are named
     <sweep>__<case>__<value>."""
-    runs = {name: (scene, list(config.get("overrides", []))) for name, scene in config["cases"].items()}
+    runs = {name: _case(spec, config.get("overrides", [])) for name, spec in config["cases"].items()}
     for sweep, spec in config["sweeps"].items():
         for case in spec["cases"]:
             if case not in config["cases"]:
                 raise ValueError(f"sweeps.{sweep}.cases: {case!r} is not one of the cases")
+            scene, case_overrides = runs[case]
             for value in spec["values"]:
-                overrides = runs[case][1] + spec.get("overrides", []) + [f"{spec['key']}={value}"]
-                runs[f"{sweep}__{case}__{value}"] = (config["cases"][case], overrides)
+                overrides = case_overrides + spec.get("overrides", []) + [f"{spec['key']}={value}"]
+                runs[f"{sweep}__{case}__{value}"] = (scene, overrides)
     return runs
 
 

@@ -5,14 +5,22 @@ additionalProperties: false
 required: [cases, sweeps]
 properties:
   cases:
-    description: run name -> scene file
+    description: run name -> scene file, or -> {scene, overrides} for --set values of that case alone
     type: object
     minProperties: 1
-    additionalProperties: {type: string, pattern: "\\.toml$"}
+    additionalProperties:
+      oneOf:
+        - {type: string, pattern: "\\.toml$"}
+        - type: object
+          additionalProperties: false
+          required: [scene]
+          properties:
+            scene: {type: string, pattern: "\\.toml$"}
+            overrides: {type: array, items: {type: string, pattern: "^[a-z_]+\\.[a-z0-9_]+=.+$"}}
   overrides:
     description: section.key=value given to every run
     type: array
-    items: {type: string, pattern: "^[a-z_]+\\.[a-z_]+=.+$"}
+    items: {type: string, pattern: "^[a-z_]+\\.[a-z0-9_]+=.+$"}
     default: []
   sweeps:
     type: object
@@ -22,6 +30,6 @@ properties:
       required: [cases, key, values]
       properties:
         cases: {type: array, items: {type: string}, minItems: 1}
-        key: {type: string, pattern: "^[a-z_]+\\.[a-z_]+$"}
+        key: {type: string, pattern: "^[a-z_]+\\.[a-z0-9_]+$"}
         values: {type: array, minItems: 1}
         overrides: {type: array, items: {type: string}}

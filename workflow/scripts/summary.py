@@ -2,8 +2,8 @@
 
 import json
 
-from isph.analysis import (open_result, porous_validation, rigid_validation, submerged_surface,
-                           water_level)
+from isph.analysis import (inside_solids, open_result, porous_validation, rigid_validation, submerged_surface,
+                           water_level, water_volume_change)
 
 
 def summarise(path, rigid_path=None):
@@ -17,7 +17,8 @@ def summarise(path, rigid_path=None):
            "courant_violations": int(at.get("courant_violations", 0)),
            "wall_contacts": int(ds["wall_contacts"].values.sum()),
            "ppe_iterations_mean": float(ds["ppe_iterations"].mean()),
-           "water_level": water_level(ds), "submerged_surface": submerged_surface(ds)}
+           "water_level": water_level(ds), "submerged_surface": submerged_surface(ds),
+           "inside_solids": inside_solids(ds), "water_volume_change_percent": water_volume_change(ds)}
     if at["status"] == "complete" and sc.initial.kind == "solitary":
         out["rigid"] = rigid_validation(ds)
         if sc.porous:

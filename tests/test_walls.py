@@ -1,0 +1,66 @@
+"""Solids hold the water back (isph.walls): the holding stage on a block's faces and corners, and the
+health check that names the solid a particle entered."""
+
+import numpy as np
+import pytest
+
+from isph.build import build
+from isph.health import Unstable, health_check
+from isph.scene import parse_scene
+from isph.walls import wall_contact
+
+DR = 0.01
+GAP = DR / 4
+
+
+def tank_with_a_block():
+    """A 0.6 m tank, 0.1 m of water, a block 0.2 ≤ x ≤ 0.3, 0 ≤ y ≤ 0.06 standing on the bed."""
+    state, _ = build(parse_scene({"tank": {"length": 0.6, "height": 0.3}, "water": {"level": 0.1},
+                                  "solids": [{"x0": 0.2, "x1": 0.3, "y0": 0.0, "y1": 0.06}],
+                                  "numerics": {"dr": DR, "t_end": 0.1}}))
+    return state
+
+
+def place(state, points, velocities):
+    """Put the first fluid particles at ``points`` with ``velocities``; return their indices."""
+    P = state.particles
+    k = np.arange(len(points))
+    P.x[k], P.y[k] = np.array(points, float).T
+    P.u[k], P.v[k] = np.array(velocities, float).T
+    return k
+
+
+@pytest.mark.parametrize("point, velocity, held_at, held_velocity", [
+    ((0.2005, 0.03), (1.0, 0.3), (0.2 - GAP, 0.03), (0.0, 0.3)),   # just inside the left face
+    ((0.2995, 0.03), (-1.0, 0.0), (0.3 + GAP, 0.03), (0.0, 0.0)),  # just inside the right face
+    ((0.25, 0.0595), (0.2, -0.5), (0.25, 0.06 + GAP), (0.2, 0.0)),  # just inside the top
+    ((0.2001, 0.0599), (0.5, -0.5), (0.2 - GAP, 0.0599), (0.0, -0.5)),  # the top-left corner
+    ((0.21, 0.001), (0.1, -0.1), (0.2 - GAP, GAP), (0.0, 0.0)),  # on the bed: out sideways, not down
+    ((0.25, 0.06 + 0.5 * GAP), (0.0, 0.2), (0.25, 0.06 + GAP), (0.0, 0.2)),  # in the gap, moving away
+])
+def test_a_particle_at_a_block_is_held_outside_its_nearest_open_face(point, velocity, held_at, held_velocity):
+    state = tank_with_a_block()
+    (i,) = place(state, [point], [velocity])
+    wall_contact(state)
+    P = state.particles
+    assert (P.x[i], P.y[i]) == pytest.approx(held_at, abs=1e-12)
+    assert (P.u[i], P.v[i]) == pytest.approx(held_velocity, abs=1e-12)
+    assert state.walls.held >= 1
+
+
+def test_a_particle_clear_of_every_solid_is_left_alone_and_the_tank_walls_still_hold():
+    state = tank_with_a_block()
+    k = place(state, [(0.1, 0.05), (0.001, 0.05), (0.5999, 0.001)], [(0.1, 0.1), (-0.2, 0.0), (0.3, -0.2)])
+    wall_contact(state)
+    P = state.particles
+    assert (P.x[k[0]], P.y[k[0]], P.u[k[0]], P.v[k[0]]) == (0.1, 0.05, 0.1, 0.1)
+    assert (P.x[k[1]], P.u[k[1]]) == (GAP, 0.0)
+    assert (P.x[k[2]], P.y[k[2]], P.u[k[2]], P.v[k[2]]) == pytest.approx((0.6 - GAP, GAP, 0.0, 0.0))
+    assert state.walls.held == 2
+
+
+def test_the_health_check_names_the_solid_a_particle_entered():
+    state = tank_with_a_block()
+    place(state, [(0.25, 0.03)], [(0.0, 0.0)])
+    with pytest.raises(Unstable, match=r"particle 0 at \(0\.2500, 0\.0300\) m is inside solids\[0\]"):
+        health_check(state)
