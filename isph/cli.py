@@ -1,4 +1,4 @@
-"""Command line: ``isph run``, ``isph info``, ``isph bench``.
+"""Command line: ``isph run``, ``isph info``, ``isph bench``, ``isph export``, ``isph animate``.
 
 Bad input ends with a one-line ``error: ...`` on stderr, exit status 2 and no output file; a run
 that goes unstable ends with exit status 3, its file kept and marked "failed".
@@ -82,6 +82,28 @@ def cmd_bench(args):
     return bench(args)
 
 
+def cmd_export(args):
+    import time
+
+    from isph.export import export
+
+    start = time.perf_counter()
+    out = export(args.file, args.output)
+    print(f"{out}: XDMF for ParaView, reading {args.file} ({time.perf_counter() - start:.2f} s)")
+    return 0
+
+
+def cmd_animate(args):
+    import time
+
+    from isph.animate import animate
+
+    start = time.perf_counter()
+    frames = animate(args.file, args.output, field=args.field, fps=args.fps, dpi=args.dpi)
+    print(f"{args.output}: {frames} frames of {args.field} ({time.perf_counter() - start:.1f} s)")
+    return 0
+
+
 def _add_set(parser):
     parser.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
                         help="override a scene value (repeatable), e.g. numerics.dr=0.005")
@@ -110,6 +132,20 @@ def main(argv=None):
     bench.add_argument("--json", help="also write the figures to this JSON file")
     _add_set(bench)
     bench.set_defaults(func=cmd_bench)
+    export = sub.add_parser("export", help="write an XDMF sidecar that ParaView opens (no data copied)")
+    export.add_argument("file", help="isph result (NetCDF)")
+    export.add_argument("-o", "--output", help="XDMF file to write (default: FILE with .xdmf)")
+    export.set_defaults(func=cmd_export)
+    from isph.animate import FIELDS
+
+    animate = sub.add_parser("animate", help="render the particles at every output time to .mp4 or .gif")
+    animate.add_argument("file", help="isph result (NetCDF)")
+    animate.add_argument("-o", "--output", required=True, help="video to write: .mp4 (ffmpeg) or .gif")
+    animate.add_argument("--field", default="pressure_deviation",
+                         help=f"colour by one of {', '.join(FIELDS)} (default pressure_deviation)")
+    animate.add_argument("--fps", type=float, default=15.0, help="frames (output times) a second")
+    animate.add_argument("--dpi", type=int, default=100, help="pixels an inch (the frame is 12 in wide)")
+    animate.set_defaults(func=cmd_animate)
     args = parser.parse_args(argv)
     try:
         return args.func(args)
