@@ -6,6 +6,7 @@ if not config:  # `--configfile config/quick.yaml` replaces the default instead 
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/cases.smk"
+include: "workflow/rules/views.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -14,4 +15,6 @@ rule reproduce_all:
     input:
         expand("results/runs/{run}.nc", run=RUNS),
         TABLE_FILES,
+        XDMF_FILES,
+        ANIMATIONS,
         "book/_build/html/index.html",

@@ -32,3 +32,55 @@ def finite(value, what):
 def glue_number(name, value, what=None):
     """Glue a finite number into the text (as a plain float, which the text formats)."""
     glue(name, finite(value, what or name), display=False)
+
+
+HEADERS = {  # column: header with its units
+    "case": "case", "run": "run", "status": "status", "job": "job", "value": "value",
+    "dr": "dr (m)", "particles": "particles", "wall_seconds": "wall time (s)", "seconds": "time (s)",
+    "particle_steps_per_second": "particle-steps/s", "error_percent": "height error (%)",
+    "celerity_error_percent": "celerity error (%)", "interface_model": "interface model",
+    "interface_width": "B (m)", "tolerance": "PPE tolerance (relative residual)",
+    "error %": "height error (%)", "celerity error %": "celerity error (%)", "wall s": "wall time (s, one core)",
+    "PPE its": "PPE iterations a step", "max Courant": "max Courant number", "first symptom": "first symptom",
+    "time": "t (s)", "profile_rms_over_a": "RMS(η − (25)) / a", "steps": "steps", "steps above (21)": "steps above (21)", "wall contacts": "wall contacts (particle-steps)",
+}
+
+
+def show_table(frame, digits=4, caption=None):
+    """Display a DataFrame as an HTML table, its headers with units (HEADERS), numbers to ``digits``
+    significant figures; wider than the page, it scrolls sideways instead of being cut."""
+    from IPython.display import HTML, display
+
+    unknown = [c for c in frame.columns if c not in HEADERS]
+    if unknown:
+        raise KeyError(f"no header with units for the columns {unknown} (book_data.HEADERS)")
+    html = frame.rename(columns=HEADERS).to_html(
+        index=False, border=0, na_rep="–", classes="isph-table",
+        float_format=lambda v: f"{v:.{digits}g}")
+    title = f"<p><b>{caption}</b></p>" if caption else ""
+    display(HTML(f'{title}<div class="isph-table-scroll" style="overflow-x: auto; max-width: 100%">{html}</div>'))
+
+
+def readable_log_axis(axis):
+    """Label a log axis at 1, 2 and 5 × 10^k in plain numbers where it spans under two decades
+    (at 10^k alone where it spans more), and leave the minor ticks unlabelled: matplotlib's own
+    labels of a short log axis (2×10⁰ 3×10⁰ ...) run into each other."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    low, high = sorted(axis.get_view_interval())
+    subs = (1.0, 2.0, 5.0) if high / low < 100 else (1.0,)
+    axis.set_major_locator(LogLocator(subs=subs))
+    axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    axis.set_minor_formatter(NullFormatter())
+
+
+def say(text):
+    """One line of a page's computed text, as a paragraph that wraps (print's monospaced lines are
+    cut at the page's edge); leading spaces indent it."""
+    from html import escape
+
+    from IPython.display import HTML, display
+
+    indent = (len(text) - len(text.lstrip(" "))) / 2
+    display(HTML(f'<p class="isph-say" style="margin: 0.2em 0 0.2em {indent:g}em">'
+                 f'{escape(text.strip(), quote=False)}</p>'))

@@ -3,6 +3,7 @@ cases:
   solitary_rigid: data/scenes/solitary_rigid.toml
   solitary_porous: data/scenes/solitary_porous.toml
   still_tank: data/scenes/still_tank.toml
+  dam_break_porous: data/scenes/dam_break_porous.toml  # 6 s at dr = 0.02 m, for the flow page
 
 overrides: ["numerics.dr=0.02"]  # the paper's Δt = 0.001 s, as the validation page's bars assume
 

@@ -7,7 +7,11 @@ rule book:
         expand("results/summaries/{run}.json", run=RUNS),
         expand("results/runs/{run}.nc", run=RUNS),
         TABLE_FILES,
+        ANIMATIONS,
         sorted(glob.glob("book/*.md")),
+        sorted(glob.glob("book/*.py") + glob.glob("book/_ext/*.py")),
+        "book/favicon.svg",
+        sorted(glob.glob("book/_static/*")),
         "book/_config.yml",
         "book/_toc.yml",
     output:
