@@ -84,13 +84,17 @@ def test_snapshot_fields(case):
 
 def test_rigid_crest_pressure_is_the_weight_of_the_wave():
     """The flow page says the pressure under the crest stands about ρ0 g a above the still
-    water's. Bar: within 30 % of ρ0 g a (588 Pa): the wave's non-hydrostatic part is of order
-    (a/d)·(k d)² ~ 10 % here, and the SPH pressure noise at dr = 0.02 m about as much."""
+    water's, less the part that accelerates the water under the crest downwards: by (25), with
+    k = √(3a/4d³), that deficit is (1 + a/d)(k d)² ≈ 29 % of ρ0 g a at the bed and nothing at the
+    surface. Bar, over the lower half of the water at each snapshot: the 99th percentile within
+    [1 − 0.29 − 0.1, 1 + 0.1] ρ0 g a, 0.1 for the SPH pressure noise at dr = 0.02 m."""
     with netCDF4.Dataset(RESULTS / "runs" / "solitary_rigid.nc") as ds:
         sc = json.loads(ds.scene)
-        rho_g_a = sc["water"]["density"] * sc["water"]["gravity"] * sc["initial"]["amplitude"]
+        a, d = sc["initial"]["amplitude"], sc["water"]["level"]
+        rho_g_a = sc["water"]["density"] * sc["water"]["gravity"] * a
+        deficit = (1 + a / d) * 3 * a / (4 * d)
         fluid = ds["kind"][:] == 0
-        k = snapshot_outputs(ds)[1]
-        deep = fluid & (ds["y"][:, k] < 0.5 * sc["water"]["level"])  # away from the surface's noise
-        top = np.percentile(field_values(ds, "pressure_deviation", k)[deep], 99)
-        assert top == pytest.approx(rho_g_a, rel=0.3)
+        for k in snapshot_outputs(ds):
+            deep = fluid & (ds["y"][:, k] < 0.5 * d)
+            top = np.percentile(field_values(ds, "pressure_deviation", k)[deep], 99) / rho_g_a
+            assert 1 - deficit - 0.1 <= top <= 1.1, (float(ds["time"][k]), top)
