@@ -21,7 +21,7 @@ FIELDS = {  # name: (label with units, colour map, diverging about 0)
     "rho": ("density ρ (kg/m³)", "viridis", False),
 }
 WRITERS = (".mp4", ".gif")
-FLUID, BOUNDARY = "#1f77b4", "#7f7f7f"
+BOUNDARY = "#7f7f7f"  # wall and dummy particles
 PERCENTILE = 99.5  # colour range: a few splashing particles must not wash out the rest
 
 

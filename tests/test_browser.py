@@ -68,8 +68,13 @@ LOADED = """
 const done = arguments[arguments.length - 1];
 const typeset = window.MathJax && MathJax.startup ? MathJax.startup.promise : Promise.resolve();
 const videos = [...document.querySelectorAll('video')].map(v => new Promise(resolve => {
-  const check = () => (v.error || v.readyState >= 2) ? resolve() : setTimeout(check, 100);
-  v.load(); check();
+  const seek = () => {  // show a frame from the middle in the screenshot
+    if (!isFinite(v.duration)) return resolve();
+    v.addEventListener('seeked', () => resolve(), {once: true});
+    v.currentTime = v.duration / 2;
+  };
+  const check = () => v.error ? resolve() : (v.readyState >= 2 ? seek() : setTimeout(check, 100));
+  check();
 }));
 const timeout = new Promise(resolve => setTimeout(resolve, arguments[0] * 1000));
 Promise.race([Promise.all([typeset, ...videos]), timeout]).then(() => done({
