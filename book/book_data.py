@@ -62,14 +62,20 @@ def show_table(frame, digits=4, caption=None):
 
 
 def readable_log_axis(axis):
-    """Label a log axis at 1, 2 and 5 × 10^k in plain numbers where it spans under two decades
-    (at 10^k alone where it spans more), and leave the minor ticks unlabelled: matplotlib's own
-    labels of a short log axis (2×10⁰ 3×10⁰ ...) run into each other."""
-    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+    """Label a log axis in plain numbers at 10^k, or at 1, 2 and 5 × 10^k, or at every
+    n × 10^k: the first of these that puts two labels in view. Minor ticks stay unlabelled:
+    matplotlib's own labels of a short log axis (2×10⁰ 3×10⁰ ...) run into each other, and with
+    fewer than two major ticks in view it falls back to linear ticks (0.0225 0.025 ...)."""
+    import numpy as np
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
 
     low, high = sorted(axis.get_view_interval())
-    subs = (1.0, 2.0, 5.0) if high / low < 100 else (1.0,)
-    axis.set_major_locator(LogLocator(subs=subs))
+    decades = 10.0 ** np.arange(np.floor(np.log10(low)), np.ceil(np.log10(high)) + 1)
+    for subs in ((1,), (1, 2, 5), range(1, 10)):
+        ticks = [d * s for d in decades for s in subs if low * (1 - 1e-9) <= d * s <= high * (1 + 1e-9)]
+        if len(ticks) >= 2:
+            break
+    axis.set_major_locator(FixedLocator(ticks))
     axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
     axis.set_minor_formatter(NullFormatter())
 

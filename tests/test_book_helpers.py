@@ -24,9 +24,10 @@ def label_boxes(axis):
     return sorted((label.get_window_extent(renderer) for label in labels), key=lambda b: b.x0)
 
 
-@pytest.mark.parametrize("span", [(1.2, 9.0), (2.0, 30.0), (4.0, 60.0), (0.003, 40.0)])
+@pytest.mark.parametrize("span", [(1.2, 9.0), (2.0, 30.0), (4.0, 60.0), (0.003, 40.0), (0.02, 0.04), (0.005, 0.02)])
 def test_log_axis_labels_do_not_overlap(span):
-    """The cost and sensitivity pages' short log axes: labels apart, and at least two of them."""
+    """The cost and sensitivity pages' log axes (wall times; dr over the quick and the full
+    sweeps): labels apart, and at least two of them."""
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.loglog(span, span, "o-")
     book_data.readable_log_axis(ax.xaxis)
