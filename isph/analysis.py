@@ -92,8 +92,7 @@ def inside_solids(ds):
     for k in range(ds.sizes["time"]):
         snap = ds.isel(time=k)
         x, y = snap["x"].values[fluid], snap["y"].values[fluid]
-        counts.append(int(sum(np.count_nonzero((x > b.x0) & (x < b.x1) & (y > b.y0) & (y < b.y1))
-                              for b in solids)))
+        counts.append(int(sum(np.count_nonzero(b.contains(x, y)) for b in solids)))
     return {"time": ds["time"].values.tolist(), "count": counts}
 
 

@@ -34,7 +34,7 @@ def health_check(s):
     inside_or_fail(s, P.x, P.y, "position")
     x, y = P.x[:nf], P.y[:nf]
     for k, b in enumerate(s.scene.solids):
-        inside = np.flatnonzero((x > b.x0) & (x < b.x1) & (y > b.y0) & (y < b.y1))
+        inside = np.flatnonzero(b.contains(x, y))
         if inside.size:
             i = inside[0]
             raise Unstable(f"{_when(s)}: particle {i} at ({x[i]:.4f}, {y[i]:.4f}) m is inside solids[{k}]")

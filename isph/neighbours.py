@@ -197,11 +197,9 @@ class NeighbourList:
     rows: int
     pairs: Pairs = None
     buffers: PairBuffers = field(default_factory=PairBuffers)
-    searches: int = 0
 
     def update(self, x, y):
         """The pairs at (x, y)."""
         if self.pairs is None or not refresh_pairs(self.pairs, x, y, self.h, self.kernel):
             self.pairs = find_pairs(x, y, self.h, self.kernel, self.grid, self.rows, self.buffers, self.skin)
-            self.searches += 1
         return self.pairs

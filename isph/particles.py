@@ -62,7 +62,7 @@ def _solid_layers(scene, X, Y):
     L, H = scene.tank.length, scene.tank.height
     solid = ((X < 0) | (X > L) | (Y < 0)) & (Y < H)
     for b in scene.solids:
-        solid |= (X > b.x0) & (X < b.x1) & (Y > b.y0) & (Y < b.y1)
+        solid |= b.contains(X, Y)
     return ndimage.distance_transform_cdt(solid, metric="chessboard")
 
 
@@ -76,7 +76,7 @@ def _water(scene, X, Y, layers):
     under_wave = Y < s.water.level + eta
     water = under_wave.copy()
     for b in s.water_blocks:
-        water |= (X > b.x0) & (X < b.x1) & (Y > b.y0) & (Y < b.y1)
+        water |= b.contains(X, Y)
     return water & inside, under_wave, eta
 
 
@@ -110,7 +110,7 @@ def build_particles(scene, h, kernel):
     water, under_wave, eta = _water(scene, X, Y, layers)
     in_porous = np.zeros_like(water)
     for b in scene.porous:
-        in_porous |= (X > b.x0) & (X < b.x1) & (Y > b.y0) & (Y < b.y1)
+        in_porous |= b.contains(X, Y)
     u0 = np.where(under_wave & ~in_porous, _initial_velocity(scene, eta), 0.0)
     groups = [(water, FLUID), ((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
     x = np.concatenate([X[mask] for mask, _ in groups])

@@ -62,7 +62,7 @@ def classify(x, y, blocks, coefficients):
     a = np.zeros(x.size)
     b = np.zeros(x.size)
     for block, (ak, bk) in zip(blocks, coefficients):
-        inside = (x > block.x0) & (x < block.x1) & (y > block.y0) & (y < block.y1)
+        inside = block.contains(x, y)
         a[inside], b[inside] = ak, bk
     return a, b
 

@@ -58,6 +58,10 @@ class Block:
     y0: float = _spec("bottom edge (m)")
     y1: float = _spec("top edge (m)")
 
+    def contains(self, x, y):
+        """Mask of the points (x, y) strictly inside the block."""
+        return (x > self.x0) & (x < self.x1) & (y > self.y0) & (y < self.y1)
+
 
 @dataclass(frozen=True)
 class PorousBlock(Block):

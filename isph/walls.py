@@ -17,7 +17,6 @@ class SolidBox:
     """A solid rectangle (unbounded for the tank's walls) and the faces a particle found in it may
     leave by: a face against the tank's own walls is no way out."""
 
-    name: str
     x0: float
     x1: float
     y0: float
@@ -28,13 +27,13 @@ class SolidBox:
 def solid_boxes(scene):
     """The tank's left, right and bottom walls, then ``scene.solids``."""
     L, inf = scene.tank.length, math.inf
-    boxes = [SolidBox("the tank's left wall", -inf, 0.0, -inf, inf, ("right",)),
-             SolidBox("the tank's right wall", L, inf, -inf, inf, ("left",)),
-             SolidBox("the tank's bottom", -inf, inf, -inf, 0.0, ("top",))]
-    for k, b in enumerate(scene.solids):
+    boxes = [SolidBox(-inf, 0.0, -inf, inf, ("right",)),  # left wall
+             SolidBox(L, inf, -inf, inf, ("left",)),  # right wall
+             SolidBox(-inf, inf, -inf, 0.0, ("top",))]  # bottom
+    for b in scene.solids:
         exits = tuple(face for face, closed in zip(EXITS, (b.x0 <= 0, b.x1 >= L, b.y0 <= 0, False))
                       if not closed)
-        boxes.append(SolidBox(f"solids[{k}]", b.x0, b.x1, b.y0, b.y1, exits))
+        boxes.append(SolidBox(b.x0, b.x1, b.y0, b.y1, exits))
     return boxes
 
 
