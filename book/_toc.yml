@@ -4,6 +4,7 @@ chapters:
   - file: model
   - file: validation
   - file: porous
+  - file: experiment
   - file: flow
   - file: sensitivity
   - file: cost

@@ -42,6 +42,8 @@ HEADERS = {  # column: header with its units
     "interface_width": "B (m)", "tolerance": "PPE tolerance (relative residual)",
     "error %": "height error (%)", "celerity error %": "celerity error (%)", "wall s": "wall time (s, one core)",
     "PPE its": "PPE iterations a step", "max Courant": "max Courant number", "first symptom": "first symptom",
+    "rms_cm": "RMS(simulated − measured) (cm)", "within_bar": "≤ 1.0 cm", "law": "friction law", "alpha": "α",
+    "beta": "β", "grain_diameter": "D50 (m)", "mean_rms_cm": "mean RMS (cm)", "max_rms_cm": "largest RMS (cm)",
     "time": "t (s)", "profile_rms_over_a": "RMS(η − (25)) / a", "steps": "steps", "steps above (21)": "steps above (21)", "wall contacts": "wall contacts (particle-steps)",
 }
 

@@ -8,6 +8,8 @@ cases:                       # run name: scene file
   darcy_column: data/scenes/darcy_column.toml
   dam_break_porous: data/scenes/dam_break_porous.toml
   dam_break_obstacle: data/scenes/dam_break_obstacle.toml
+  porous_dam_break: data/scenes/porous_dam_break.toml   # Liu et al. (1999): against an experiment
+  porous_filling: data/scenes/porous_filling.toml       # water into a dry porous box
 
 overrides: []                # --set values given to every run
 
@@ -152,3 +154,21 @@ sweeps:
     cases: [still_tank]
     key: numerics.pressure_gradient
     values: [symmetric]
+  # Against the experiment of Liu et al. (1999): spacing, friction law and coefficients
+  pores_dr:                  # whole fractions of the 0.025 m of water that also divide the tank
+    cases: [porous_dam_break]
+    key: numerics.dr
+    values: [0.0025]
+  pores_beta:                # Engelund's quadratic coefficient, around the scene's 2.2 (van Gent's 1.1)
+    cases: [porous_dam_break]
+    key: porous.beta
+    values: [1.1, 3.3]
+  pores_alpha:               # Engelund's linear coefficient: van Gent's 1000 for the scene's 200
+    cases: [porous_dam_break]
+    key: porous.alpha
+    values: [1000]
+  pores_law:                 # the paper's (18)-(19) from the same grains
+    cases: [porous_dam_break]
+    key: porous.law
+    values: [paper]
+    overrides: ["porous.alpha=0", "porous.beta=0"]

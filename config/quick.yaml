@@ -7,6 +7,12 @@ cases:
   dam_break_obstacle:        # its 0.04 m of water needs dr <= 0.01 m (four particles across)
     scene: data/scenes/dam_break_obstacle.toml
     overrides: ["numerics.dr=0.01"]
+  porous_dam_break:          # the first two measured times; its 0.025 m of water needs dr = 0.005 m
+    scene: data/scenes/porous_dam_break.toml
+    overrides: ["numerics.dr=0.005", "numerics.t_end=0.75", "output.times=[0.35, 0.75]"]
+  porous_filling:
+    scene: data/scenes/porous_filling.toml
+    overrides: ["numerics.dr=0.005"]
 
 overrides: ["numerics.dr=0.02"]  # the paper's Δt = 0.001 s, as the validation page's bars assume
 
@@ -71,3 +77,8 @@ sweeps:
     key: numerics.t_end
     values: [2.0]
     overrides: ["output.interval=0.05", "output.times=[0.5, 1, 1.5, 2]"]
+  pores_law:
+    cases: [porous_dam_break]
+    key: porous.law
+    values: [paper]
+    overrides: ["porous.alpha=0", "porous.beta=0"]

@@ -7,7 +7,7 @@ import numpy as np
 import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
-from isph.porous import block_permeability
+from isph.porous import block_permeability, pore_fraction
 from isph.scene import Scene
 from isph.surface import surface_height
 from isph.theory import (hydraulic_conductivity, mean_relative_error, porous_wave_height, solitary_celerity,
@@ -38,7 +38,8 @@ def profile(ds, t, spacing=None):
     fluid = (ds["kind"] == 0).values
     x, y = snap["x"].values[fluid], snap["y"].values[fluid]
     stations = np.arange(dr, sc.tank.length - dr / 2, spacing or dr)
-    eta = surface_height(x, y, stations, dr, numerics.h, KERNELS[numerics.kernel]) - sc.water.level
+    eta = surface_height(x, y, stations, dr, numerics.h, KERNELS[numerics.kernel],
+                         dr * dr / pore_fraction(sc.porous, x, y)) - sc.water.level
     return stations, eta, float(snap["time"])
 
 
@@ -100,6 +101,35 @@ def water_volume_change(ds):
     """Largest |V/V(0) − 1| of the sampled water volume (`water_volume`), in per cent."""
     volume = ds["water_volume"].values
     return float(100.0 * np.max(np.abs(volume / volume[0] - 1.0)))
+
+
+def settled_level(ds, last=0.5):
+    """Mean surface height above the tank's bottom at the gauges over the run's last ``last`` s."""
+    late = ds["sample_time"].values >= ds.attrs["scene"].numerics.t_end - last
+    return float(np.mean(ds["gauge_elevation"].values[late])) + ds.attrs["scene"].water.level
+
+
+def read_measured_surface(path):
+    """A measured free surface: {t: (x, y)} from a CSV of t_s, x_m, eta_m (y above the tank's
+    bottom), comment lines starting with #; t = 0, the initial outline, is left out."""
+    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=1)
+    data = data[~np.isnan(data).any(axis=1)]
+    return {float(t): (data[data[:, 0] == t, 1], data[data[:, 0] == t, 2]) for t in np.unique(data[:, 0]) if t > 0}
+
+
+def against_measured_surface(ds, measured):
+    """At each measured time the run reached: the simulated surface height (above the bottom) at
+    the measured x, and the RMS difference (m)."""
+    sc, out = ds.attrs["scene"], {}
+    for t, (x, y) in measured.items():
+        if not np.any(np.isclose(ds["time"].values, t, atol=1e-6)):
+            continue
+        stations, eta, _ = profile(ds, t)
+        wet = np.isfinite(eta)
+        simulated = np.interp(x, stations[wet], eta[wet] + sc.water.level)
+        out[f"{t:g}"] = {"x": x.tolist(), "measured": y.tolist(), "simulated": simulated.tolist(),
+                         "rms": float(np.sqrt(np.mean((simulated - y) ** 2)))}
+    return out
 
 
 def crest_history(ds, window=VALIDATION_WINDOW):

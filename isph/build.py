@@ -17,6 +17,7 @@ SKIN = 0.2  # Verlet skin / h: a search every few steps (README, Speed)
 def stages_for(scene):
     """The stages of one step, in order, each with the scene condition that includes it."""
     numerics, has_porous, interface = scene.numerics, bool(scene.porous), scene.interface.model
+    pores = any(b.volume == "pores" for b in scene.porous)
     corrected = numerics.pressure_gradient == "corrected"
     plan = [
         (porous.porous_media, has_porous),
@@ -26,6 +27,7 @@ def stages_for(scene):
         (porous.interface_velocity, has_porous and interface == "paper"),
         (stepper.drift, True),
         (stepper.neighbours_predicted, True),
+        (porous.pore_density, pores),
         (stepper.density_and_surface, True),
         (stepper.pressure_solve, True),
         (porous.interface_pressure, has_porous and interface == "paper"),
@@ -65,7 +67,11 @@ def build(scene):
         pressure=PressureSolver(numerics.solver, numerics.tolerance, numerics.max_iterations),
         surface_pressure=surface_pressure(scene), health=Health(max_speed),
         xs=P.x.copy(), ys=P.y.copy(), us=P.u.copy(), vs=P.v.copy(), ax=np.zeros(P.n), ay=np.zeros(P.n),
-        surface=np.zeros(P.n, bool), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
+        surface=np.zeros(P.n, bool), rest_density=np.full(P.n, scene.water.density),
+        expansion=np.zeros(P.n), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
         wet=np.ones(P.n, bool), walls=walls.WallContact(walls.solid_boxes(scene)) if numerics.wall_contact else None,
-        porous=porous.PorousBed.of(scene) if scene.porous else None)
+        porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None)
+    if state.porous and state.porous.pores:  # the walls' rest density for good, the fluid's at t = 0
+        state.porous.pores.rest_density(n_rows, P.x, P.y, scene.water.density, state.rest_density)
+        P.rho[:] = state.rest_density
     return state, stepper.Stepper(state, stages_for(scene))

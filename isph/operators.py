@@ -21,10 +21,10 @@ def density(rows, m, w0, ptr, nbr, w, out):
 
 
 @pjit
-def position_divergence(rows, m, rho, rho0, x, y, ptr, nbr, gx, gy, own, rest):
+def position_divergence(rows, m, rho, rest_density, x, y, ptr, nbr, gx, gy, own, rest):
     """∇·r_i = −Σ_j V_j r_ij·∇_i W_ij for particles 0..rows-1, in one pass with two volumes: the
     particles' own, V_j = m_j/ρ_j, into ``own`` (Lee et al. 2008; Lind et al. 2012), and their rest
-    volumes, V_j = m_j/ρ0, into ``rest``. 2 inside the water (in 2D), about 1.3-1.5 on a flat free
+    volumes, V_j = m_j/ρ0_j (``rest_density``), into ``rest``. 2 inside the water (in 2D), about 1.3-1.5 on a flat free
     surface. A pair of particles almost on top of each other adds to ρ (5) but next to nothing to
     ∇·r, since ∇W(0) = 0."""
     for i in prange(rows):
@@ -34,7 +34,7 @@ def position_divergence(rows, m, rho, rho0, x, y, ptr, nbr, gx, gy, own, rest):
             j = np.uint32(nbr[k])
             t = (x[i] - x[j]) * gx[k] + (y[i] - y[j]) * gy[k]
             s_own -= m[j] / rho[j] * t
-            s_rest -= m[j] / rho0 * t
+            s_rest -= m[j] / rest_density[j] * t
         own[i] = s_own
         rest[i] = s_rest
 
@@ -82,7 +82,7 @@ def corrected_pressure_acceleration(rows, m, rho, rho0, p, p_surface, close2, x,
     its truncated kernel sum, not the density of the water it stands for.
 
     This gradient puts no force between two particles at the same pressure, however close. Pairs
-    closer than √close2 also get the symmetric pair force of Shao & Lo (2003), measured from the
+    closer to particle i than √close2_i also get the symmetric pair force of Shao & Lo (2003), measured from the
     free-surface pressure, −m_j (p_i + p_j − 2 p_surface)/ρ0² ∇_i W_ij, which pushes them apart and
     conserves their momentum (the aim of the dynamic stabilisation of Tsuruta et al. 2013)."""
     for i in prange(rows):
@@ -107,7 +107,7 @@ def corrected_pressure_acceleration(rows, m, rho, rho0, p, p_surface, close2, x,
                 lxy += vj * dx * gy[k]
                 lyx += vj * dy * gx[k]
                 lyy += vj * dy * gy[k]
-                if dx * dx + dy * dy < close2:
+                if dx * dx + dy * dy < close2[i]:
                     c = m[j] * (p[i] + p[j] - 2.0 * p_surface)
                     rx += c * gx[k]
                     ry += c * gy[k]

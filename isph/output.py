@@ -43,8 +43,9 @@ SAMPLE_SERIES = {
     "crest_height": ("m", "crest elevation above the still-water level"),
     "crest_x": ("m", "crest position"),
     "fluid_volume": ("m2", "fluid volume Σ m/ρ (per metre of width)"),
-    "water_volume": ("m2", "water volume Σ m/ρ with the free-surface particles, whose kernel sums are "
-                     "truncated, at ρ0 (per metre of width)"),
+    "water_volume": ("m2", "water volume Σ (ρ0_i/ρ0) m/ρ, ρ0_i the rest density (n̄ ρ0 where pores hold the "
+                     "water), with the free-surface particles, whose kernel sums are truncated, at "
+                     "their rest density (per metre of width)"),
     "max_speed": ("m s-1", "largest fluid speed"),
 }
 

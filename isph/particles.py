@@ -1,7 +1,8 @@
 """Particles as a structure of flat arrays, and their construction from a scene.
 
 Particles sit on a square lattice of spacing dr, each at the centre of the dr × dr cell it
-stands for. Fluid particles fill the water; solid cells (outside the tank and inside solid
+stands for; in a porous block whose pores hold the water the lattice is 1/√n wider
+(`isph.porous`). Fluid particles fill the water; solid cells (outside the tank and inside solid
 blocks) within three cells of the water become boundary particles: the first layer are wall
 particles, the next two dummy particles (the paper's one row of walls and two of dummies).
 Particles are stored fluid first, then wall, then dummy, and none is created or destroyed.
@@ -66,18 +67,53 @@ def _solid_layers(scene, X, Y):
     return ndimage.distance_transform_cdt(solid, metric="chessboard")
 
 
+def _wave_elevation(scene, X):
+    """η of the initial condition: (25) for a solitary wave, else 0."""
+    s = scene
+    if s.initial.kind == "solitary":
+        return solitary_elevation(X, 0.0, s.initial.amplitude, s.wave_depth, s.initial.crest_x, s.water.gravity)
+    return np.zeros_like(X)
+
+
+def _wet(scene, X, Y):
+    """Points under the water: below the still level (and the wave) or in a water block."""
+    water = Y < scene.water.level + _wave_elevation(scene, X)
+    for b in scene.water_blocks:
+        water |= b.contains(X, Y)
+    return water
+
+
 def _water(scene, X, Y, layers):
     s = scene
-    eta = np.zeros_like(X)
-    if s.initial.kind == "solitary":
-        eta = solitary_elevation(X, 0.0, s.initial.amplitude, s.wave_depth, s.initial.crest_x,
-                                 s.water.gravity)
     inside = (layers == 0) & (X > 0) & (X < s.tank.length) & (Y > 0) & (Y < s.tank.height)
+    for b in s.porous:
+        if b.volume == "pores":  # filled by `_pore_water` instead
+            inside &= ~b.contains(X, Y)
+    eta = _wave_elevation(s, X)
     under_wave = Y < s.water.level + eta
-    water = under_wave.copy()
-    for b in s.water_blocks:
-        water |= b.contains(X, Y)
-    return water & inside, under_wave, eta
+    return _wet(s, X, Y) & inside, under_wave, eta
+
+
+def _pore_water(scene):
+    """The water in the blocks whose pores hold it: each particle stands for dr² of water and
+    dr²/n of block, on a lattice of columns (x1 − x0)/round((x1 − x0)√n/dr) apart and rows
+    dr²/(n × that) apart from the block's lower-left corner, where the cell centre is wet and
+    outside every solid."""
+    dr, xs, ys = scene.numerics.dr, [], []
+    for b in scene.porous:
+        if b.volume != "pores":
+            continue
+        columns = max(1, round((b.x1 - b.x0) * np.sqrt(b.porosity) / dr))
+        sx = (b.x1 - b.x0) / columns
+        sy = dr * dr / (b.porosity * sx)
+        X, Y = np.meshgrid(b.x0 + (np.arange(columns) + 0.5) * sx,
+                           b.y0 + (np.arange(int((b.y1 - b.y0) / sy)) + 0.5) * sy, indexing="ij")
+        keep = _wet(scene, X, Y)
+        for solid in scene.solids:
+            keep &= ~solid.contains(X, Y)
+        xs.append(X[keep])
+        ys.append(Y[keep])
+    return np.concatenate(xs) if xs else np.zeros(0), np.concatenate(ys) if ys else np.zeros(0)
 
 
 def _initial_velocity(scene, eta):
@@ -112,11 +148,13 @@ def build_particles(scene, h, kernel):
     for b in scene.porous:
         in_porous |= b.contains(X, Y)
     u0 = np.where(under_wave & ~in_porous, _initial_velocity(scene, eta), 0.0)
-    groups = [(water, FLUID), ((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
-    x = np.concatenate([X[mask] for mask, _ in groups])
-    y = np.concatenate([Y[mask] for mask, _ in groups])
-    kind = np.concatenate([np.full(np.count_nonzero(mask), k, np.int8) for mask, k in groups])
-    u = np.concatenate([u0[water], np.zeros(np.count_nonzero(kind != FLUID))])
+    x_pores, y_pores = _pore_water(scene)
+    boundary = [((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
+    x = np.concatenate([X[water], x_pores] + [X[mask] for mask, _ in boundary])
+    y = np.concatenate([Y[water], y_pores] + [Y[mask] for mask, _ in boundary])
+    kind = np.concatenate([np.full(np.count_nonzero(water) + x_pores.size, FLUID, np.int8)]
+                          + [np.full(np.count_nonzero(mask), k, np.int8) for mask, k in boundary])
+    u = np.concatenate([u0[water], np.zeros(x_pores.size + np.count_nonzero(kind != FLUID))])
     parent = np.full(x.size, -1, np.int64)
     walls = np.flatnonzero(kind == WALL)
     dummies = np.flatnonzero(kind == DUMMY)

@@ -4,6 +4,14 @@ A fluid particle obeys (17) while it is inside a porous block, decided from its 
 step; elsewhere (15). Inside, the predictor gains the friction
 −(ν n/k_p) u − (c_f n²/√k_p) u|u| = −(a + b|u|) u, integrated over the step either exactly
 (stable for any Δt) or by explicit Euler (stable only for Δt < 2/(a + 2b|u|)).
+
+The pore water. In the paper's block (``volume = 'block'``) a particle stands for as much block
+as outside, so the block holds 1/n times its pore water. In a block whose pores hold the water
+(``volume = 'pores'``; Ren et al. 2014, Pahar & Dhar 2016) a particle of mass m stands for m/ρ0
+of water and m/(n ρ0) of block: the particles sit 1/√n further apart, and their kernel sum (5)
+is the apparent density n ρ0. The rest density of (11) is then ρ0 n̄, n̄ the porosity averaged
+over the particle's kernel (1 in open water), and the particles move with the pore velocity u,
+whose flux n u is the water's outside: (22)-(23) follow from the volume, not from a layer.
 """
 
 import math
@@ -12,22 +20,33 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from isph.jit import jit, pjit, prange
+from isph.kernels import kernel_value
 from isph.theory import forchheimer, permeability
 
 
 def block_permeability(block):
-    """k_p of a porous block: (18) from its grain diameter, or its given permeability."""
+    """k_p of a porous block. The paper's law: (18) from its grain diameter, or its given
+    permeability. Engelund's: the k_p for which (17)'s ν n/k_p is Engelund's linear term,
+    k_p = n³ D50² / (α (1 − n)²)."""
+    n = block.porosity
+    if block.law == "engelund":
+        return n**3 * block.grain_diameter**2 / (block.alpha * (1.0 - n) ** 2)
     if block.grain_diameter:
-        return permeability(block.porosity, block.grain_diameter)
+        return permeability(n, block.grain_diameter)
     return block.permeability
 
 
 def friction_coefficients(block, nu):
-    """(a, b) of the friction −(a + b|u|)u in (17): a = ν n/k_p, b = c_f n²/√k_p, with c_f from
-    (19) when the block gives its grain diameter."""
-    porosity, k_p = block.porosity, block_permeability(block)
-    c_f = forchheimer(porosity, block.grain_diameter, k_p) if block.grain_diameter else block.forchheimer
-    return nu * porosity / k_p, c_f * porosity * porosity / math.sqrt(k_p)
+    """(a, b) of the friction −(a + b|u|)u in (17), u the pore velocity: a = ν n/k_p, and
+    b = c_f n²/√k_p with c_f from (19) when the block gives its grain diameter (the paper's law),
+    or Engelund / van Gent (1995), whose gradient I = A u_f + B|u_f|u_f on the filter velocity
+    u_f = n u, A = α (1 − n)²/n³ ν/(g D50²), B = β (1 − n)/n³ /(g D50), gives
+    a = n g A = α (1 − n)²/n² ν/D50² and b = n² g B = β (1 − n)/(n D50)."""
+    n, k_p = block.porosity, block_permeability(block)
+    if block.law == "engelund":
+        return nu * n / k_p, block.beta * (1.0 - n) / (n * block.grain_diameter)
+    c_f = forchheimer(n, block.grain_diameter, k_p) if block.grain_diameter else block.forchheimer
+    return nu * n / k_p, c_f * n * n / math.sqrt(k_p)
 
 
 def explicit_limit(a, b, speed):
@@ -96,20 +115,84 @@ def window_average(x, p, half_width):
     return out
 
 
+def pore_fraction(blocks, x, y):
+    """At each point, the fraction of the medium the water fills: n inside a block whose pores
+    hold the water, 1 elsewhere. A particle there stands for dr²/n of the medium."""
+    fraction = np.ones(np.shape(x))
+    for b in blocks:
+        if b.volume == "pores":
+            fraction[b.contains(x, y)] = b.porosity
+    return fraction
+
+
+def kernel_stencil(h, kernel, per_h=8):
+    """Offsets and weights of a quadrature of ∫ W(|r|, h) dA over the support |r| < 2h, on a
+    square grid h/per_h apart, the weights summing to 1."""
+    k = (np.arange(-2 * per_h, 2 * per_h + 1) + 0.0) * (h / per_h)
+    ox, oy = (a.ravel() for a in np.meshgrid(k, k))
+    w = np.array([kernel_value(kernel, float(r), h) for r in np.hypot(ox, oy)])
+    inside = w > 0
+    return ox[inside], oy[inside], w[inside] / w[inside].sum()
+
+
+@pjit
+def covered_rest_density(rows, x, y, boxes, ox, oy, w, reach, rho0, out):
+    """ρ0 n̄ for particles 0..rows-1: n̄ = 1 − Σ_k (1 − n_k) F_k, F_k the share of the kernel
+    inside block k (a row of ``boxes``: x0, x1, y0, y1, 1 − n_k), by the quadrature (ox, oy, w)."""
+    for i in prange(rows):
+        nbar = 1.0
+        for b in range(boxes.shape[0]):
+            x0, x1, y0, y1 = boxes[b, 0], boxes[b, 1], boxes[b, 2], boxes[b, 3]
+            if x[i] <= x0 - reach or x[i] >= x1 + reach or y[i] <= y0 - reach or y[i] >= y1 + reach:
+                continue
+            if x0 + reach <= x[i] <= x1 - reach and y0 + reach <= y[i] <= y1 - reach:
+                share = 1.0
+            else:
+                share = 0.0
+                for q in range(w.size):
+                    xq = x[i] + ox[q]
+                    yq = y[i] + oy[q]
+                    if x0 < xq < x1 and y0 < yq < y1:
+                        share += w[q]
+            nbar -= boxes[b, 4] * share
+        out[i] = rho0 * nbar
+
+
+@dataclass
+class PoreWater:
+    """The blocks whose pores hold the water, as rows (x0, x1, y0, y1, 1 − n), and the kernel
+    quadrature that averages their porosity."""
+
+    boxes: np.ndarray
+    stencil: tuple  # (ox, oy, w) of `kernel_stencil`
+    reach: float  # 2h
+
+    @classmethod
+    def of(cls, scene, h, kernel):
+        rows = [(b.x0, b.x1, b.y0, b.y1, 1.0 - b.porosity) for b in scene.porous if b.volume == "pores"]
+        return cls(np.array(rows, float).reshape(-1, 5), kernel_stencil(h, kernel), 2.0 * h) if rows else None
+
+    def rest_density(self, rows, x, y, rho0, out):
+        """ρ0 n̄ of particles 0..rows-1 at (x, y) into ``out``."""
+        covered_rest_density(rows, x, y, self.boxes, *self.stencil, self.reach, rho0, out)
+
+
 @dataclass
 class PorousBed:
-    """What the porous stages share: each block's friction coefficients, and per fluid particle
-    the friction it feels now and its interface pairs (22)-(24)."""
+    """What the porous stages share: each block's friction coefficients, per fluid particle the
+    friction it feels now and its interface pairs (22)-(24), and the blocks whose pores hold
+    the water (None when there is none)."""
 
     friction: list  # (a, b) of each block, `friction_coefficients`
+    pores: PoreWater | None = None
     drag_a: np.ndarray = None
     drag_b: np.ndarray = None
     interface_pairs: list = field(default_factory=list)  # per block: (upper, lower) particle indices
 
     @classmethod
-    def of(cls, scene):
+    def of(cls, scene, h, kernel):
         nu = scene.water.viscosity / scene.water.density
-        return cls([friction_coefficients(b, nu) for b in scene.porous])
+        return cls([friction_coefficients(b, nu) for b in scene.porous], PoreWater.of(scene, h, kernel))
 
 
 # Stages (isph.stepper): put into a scene's step by isph.build only when it has porous blocks.
@@ -118,6 +201,18 @@ def porous_media(s):
     """Which fluid particles are inside a porous block now, and their friction."""
     P, nf, bed = s.particles, s.n_fluid, s.porous
     bed.drag_a, bed.drag_b = classify(P.x[:nf], P.y[:nf], s.scene.porous, bed.friction)
+
+
+def pore_density(s):
+    """The rest density ρ0 n̄ of (11) and (20) at the fluid's predicted positions r*, where
+    blocks' pores hold the water (the walls' is set once, by isph.build), and the divergence its
+    change along the particle's path asks of the flow, e = −ln(ρ0(r*)/ρ0(r_t))/Δt: water that
+    runs into the pores spreads out to their apparent density as it goes, not in one step."""
+    nf, pores, rho0 = s.n_fluid, s.porous.pores, s.scene.water.density
+    before = s.expansion  # scratch for ρ0 at r_t
+    pores.rest_density(nf, s.particles.x, s.particles.y, rho0, before)
+    pores.rest_density(nf, s.xs, s.ys, rho0, s.rest_density)
+    before[:nf] = -np.log(s.rest_density[:nf] / before[:nf]) / s.dt
 
 
 def porous_drag(s):

@@ -1,9 +1,13 @@
 """The pressure Poisson equation (11) and its solution.
 
-(11) ∇·(∇p/ρ*)_i = (ρ0 − ρ*_i)/(ρ*_i Δt²), with the Shao & Lo (2003) Laplacian
+(11) ∇·(∇p/ρ*)_i = (ρ0_i − ρ*_i)/(ρ*_i Δt²), with the Shao & Lo (2003) Laplacian
 ∇·(∇p/ρ)_i = Σ_j 8 m_j/(ρ_i + ρ_j)² · r_ij·∇_i W_ij/(|r_ij|² + η²) · (p_i − p_j).
+ρ0_i is the particle's rest density: the water's ρ0, or n̄_i ρ0 where a porous block's pores hold
+the water (`isph.porous.pore_density`); there the velocity correction is −∇p/ρ0 (the water's own
+density, not the apparent n̄ ρ0 of the kernel sum), so each pair's term is weighed by
+n̄_ij = (ρ0_i + ρ0_j)/(2 ρ0), 1 in open water.
 Multiplying row i by −m_i makes the matrix symmetric positive definite:
-K_ij = −8 m_i m_j F_ij/(ρ_i + ρ_j)² ≥ 0, Σ_j K_ij (p_i − p_j) = m_i (ρ*_i − ρ0)/(ρ*_i Δt²).
+K_ij = −8 n̄_ij m_i m_j F_ij/(ρ_i + ρ_j)² ≥ 0, Σ_j K_ij (p_i − p_j) = m_i (ρ*_i − ρ0_i)/(ρ*_i Δt²).
 Unknowns are the fluid and wall particles (rows 0..rows-1); free-surface particles (20) are
 identity rows with p = 0, and their columns drop out of the other rows.
 """
@@ -20,13 +24,14 @@ from isph.jit import pjit, prange
 
 
 @pjit
-def assemble(rows, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
+def assemble(rows, m, rho, rest, expansion, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
     """CSR arrays (indptr, indices: int32; data; the diagonal first in each row) and right-hand
     side of the symmetric PPE.
 
-    Source: α (ρ0 − ρ*)/(ρ* Δt²) + (1 − α) ∇·u*/Δt; α = 1 is (11), α < 1 blends in the
+    Source: α (ρ0_i − ρ*)/(ρ* Δt²) + (1 − α) (∇·u* − e_i)/Δt; α = 1 is (11), α < 1 blends in the
     velocity-divergence source of Cummins & Rudman (1999) (Asai et al. 2012 use α ≈ 0.01),
-    with ∇·u*_i = −(1/ρ_i) Σ_j m_j (u*_i − u*_j)·∇_i W_ij.
+    with ∇·u*_i = −(1/ρ_i) Σ_j m_j (u*_i − u*_j)·∇_i W_ij, and e_i = −D ln ρ0_i/Dt the divergence
+    that the particle's changing rest density asks for (``expansion``: 0 in open water).
     """
     count = np.zeros(rows + 1, np.int64)
     for i in prange(rows):
@@ -54,14 +59,15 @@ def assemble(rows, m, rho, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha
             j = np.uint32(nbr[k])
             div -= m[j] * ((us[i] - us[j]) * gx[k] + (vs[i] - vs[j]) * gy[k])
             if j < rows and f[k] != 0.0:
-                kij = -8.0 * m[i] * m[j] * f[k] / (rho[i] + rho[j]) ** 2
+                kij = -8.0 * m[i] * m[j] * f[k] * ((rest[i] + rest[j]) / (2.0 * rho0)) / (rho[i] + rho[j]) ** 2
                 diag += kij
                 if not surface[j]:
                     indices[q] = j
                     data[q] = -kij
                     q += 1
         data[s] = diag
-        source = alpha * (rho0 - rho[i]) / (rho[i] * dt * dt) + (1.0 - alpha) * div / (rho[i] * dt)
+        source = (alpha * (rest[i] - rho[i]) / (rho[i] * dt * dt)
+                  + (1.0 - alpha) * (div - rho[i] * expansion[i]) / (rho[i] * dt))
         b[i] = -m[i] * source
     return indptr, indices, data, b
 
@@ -84,13 +90,14 @@ class PressureSolver:
         self.amg = AMGSolver() if method == "amg" else None
         self.report = None
 
-    def solve(self, rows, m, rho, rho0, dt, surface, pairs, us, vs, alpha, p, p_surface=0.0):
-        """Pressure for rows 0..rows-1 into p[:rows]; free-surface rows get exactly ``p_surface``.
+    def solve(self, rows, m, rho, rest, expansion, rho0, dt, surface, pairs, us, vs, alpha, p, p_surface=0.0):
+        """Pressure for rows 0..rows-1 into p[:rows], with the rest densities ``rest``, their
+        ``expansion`` (`assemble`) and the water's density ``rho0``; free-surface rows get exactly ``p_surface``.
         Each row's off-diagonal entries plus its free-surface neighbours' sum to minus its
         diagonal, so the solution with the surface at p_surface is the one with it at 0, plus
         p_surface. Returns the `SolveReport`, also kept as ``report``."""
         t0 = time.perf_counter()
-        indptr, indices, data, b = assemble(rows, m, rho, rho0, dt, surface, pairs.ptr, pairs.nbr,
+        indptr, indices, data, b = assemble(rows, m, rho, rest, expansion, rho0, dt, surface, pairs.ptr, pairs.nbr,
                                             pairs.f, pairs.gx, pairs.gy, us, vs, alpha)
         t1 = time.perf_counter()
         x = p[:rows]  # a view: the solvers update p in place

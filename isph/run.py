@@ -12,6 +12,7 @@ import numpy as np
 from isph import checkpoint
 from isph.build import build
 from isph.output import Writer
+from isph.porous import pore_fraction
 from isph.health import Unstable
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
@@ -59,13 +60,15 @@ def _sample(writer, state):
     sc, P, nf = state.scene, state.particles, state.n_fluid
     x, y = P.x[:nf], P.y[:nf]
     dr, level = sc.numerics.dr, sc.water.level
-    height, position = (crest(x, y, dr, state.h, state.kernel, level, sc.wave_depth) if sc.output.crest
+    volume = dr * dr / pore_fraction(sc.porous, x, y)
+    height, position = (crest(x, y, dr, state.h, state.kernel, level, sc.wave_depth, volume) if sc.output.crest
                         else (np.nan, np.nan))
-    gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel) - level
-    volume = float(np.sum(P.m[:nf] / P.rho[:nf]))
-    water = float(np.sum(P.m[:nf] / np.where(state.surface[:nf], sc.water.density, P.rho[:nf])))
+    gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel, volume) - level
+    fluid = float(np.sum(P.m[:nf] / P.rho[:nf]))
+    rest = state.rest_density[:nf]  # the water's volume m/ρ0 of a particle is n̄ of its m/ρ (isph.porous)
+    water = float(np.sum(P.m[:nf] * (rest / sc.water.density) / np.where(state.surface[:nf], rest, P.rho[:nf])))
     writer.sample(gauges, sample_time=state.t, crest_height=height, crest_x=position,
-                  fluid_volume=volume, water_volume=water, max_speed=speed_max(state))
+                  fluid_volume=fluid, water_volume=water, max_speed=speed_max(state))
 
 
 def _start(scene, path):

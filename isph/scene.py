@@ -12,6 +12,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+FRICTION_LAWS = {"paper": ("grain_diameter", "permeability", "forchheimer"),  # the keys each law reads
+                 "engelund": ("grain_diameter", "alpha", "beta")}
 SOLITARY_LIMIT = 0.78  # highest a/d of a solitary wave (Longuet-Higgins & Fenton 1974: 0.83; 0.78 breaking)
 
 
@@ -66,10 +68,23 @@ class Block:
 @dataclass(frozen=True)
 class PorousBlock(Block):
     porosity: float = _spec("porosity n", gt=0.0, lt=1.0)
-    grain_diameter: float = _spec("grain diameter d (m) for (18)-(19); 0: give permeability", 0.0,
-                                  ge=0.0, le=1.0)
-    permeability: float = _spec("intrinsic permeability k_p (m²) when no grain diameter", 0.0, ge=0.0)
-    forchheimer: float = _spec("c_f when no grain diameter", 0.0, ge=0.0)
+    law: str = _spec("friction law: the paper's (17)-(19), or Engelund / van Gent (1995) with alpha and beta",
+                     "paper", choices=tuple(FRICTION_LAWS))
+    grain_diameter: float = _spec("grain diameter d (m): (18)-(19) for the paper's law (0: give permeability), "
+                                  "D50 for Engelund's", 0.0, ge=0.0, le=1.0)
+    permeability: float = _spec("intrinsic permeability k_p (m²) when no grain diameter (paper's law)", 0.0,
+                                ge=0.0)
+    forchheimer: float = _spec("c_f when no grain diameter (paper's law)", 0.0, ge=0.0)
+    alpha: float = _spec("Engelund's linear coefficient α (van Gent 1995: 1000)", 0.0, ge=0.0)
+    beta: float = _spec("Engelund's quadratic coefficient β (van Gent 1995: 1.1)", 0.0, ge=0.0)
+    volume: str = _spec("the water a particle inside stands for: 'block', as much block as outside (the "
+                        "paper's), or 'pores', the water fills n of the block (it may start dry)", "block",
+                        choices=("block", "pores"))
+
+    @property
+    def law_keys(self):
+        """The coefficient keys the block's law reads."""
+        return FRICTION_LAWS[self.law]
 
 
 @dataclass(frozen=True)
@@ -275,13 +290,7 @@ def check_scene(s):
             for edge in ("x0", "x1", "y0", "y1"):
                 _on_the_lattice(f"{key}[{k}].{edge}", getattr(b, edge), dr)
     for k, b in enumerate(s.porous):
-        covered = b.y1 <= s.water.level or any(
-            w.x0 < b.x1 and w.x1 > b.x0 and w.y0 <= b.y1 <= w.y1 for w in s.water_blocks)
-        if not covered:
-            raise SceneError(f"porous[{k}].y1 = {b.y1} is out of range: allowed <= water.level = "
-                             f"{s.water.level} (the porous layer must start under water)")
-        if not (b.grain_diameter or b.permeability):
-            raise SceneError(f"porous[{k}]: give grain_diameter (> 0) or permeability (> 0)")
+        _check_porous(s, k, b)
     if s.initial.kind == "solitary":
         a, d = s.initial.amplitude, s.wave_depth
         if d <= 0:
@@ -309,6 +318,32 @@ def check_scene(s):
         if u0 > 0 and s.numerics.dt > s.numerics.courant * dr / u0:
             raise SceneError(f"numerics.dt = {s.numerics.dt} is out of range: allowed <= "
                              f"{s.numerics.courant * dr / u0:.3g} = courant·dr/u_max at t = 0 (21)")
+
+
+def _check_porous(s, k, b):
+    """A porous block: its law's coefficients, and water in it from the start unless its pores
+    hold the water (an emergent block fills and drains: volume = 'pores')."""
+    key = f"porous[{k}]"
+    for name in ("grain_diameter", "permeability", "forchheimer", "alpha", "beta"):
+        if getattr(b, name) and name not in b.law_keys:
+            raise SceneError(f"{key}.{name} = {getattr(b, name)} is not used by law {b.law!r}: it reads "
+                             + ", ".join(b.law_keys))
+    if b.law == "paper" and not (b.grain_diameter or b.permeability):
+        raise SceneError(f"{key}: give grain_diameter (> 0) or permeability (> 0)")
+    if b.law == "engelund":
+        for name in b.law_keys:
+            if getattr(b, name) <= 0:
+                raise SceneError(f"{key}.{name} = {getattr(b, name)} is out of range: allowed > 0 for law 'engelund'")
+    if b.volume == "pores":
+        if s.numerics.pressure_gradient != "corrected":
+            raise SceneError(f"{key}.volume = 'pores' needs numerics.pressure_gradient = 'corrected' "
+                             "(the symmetric gradient divides by the pores' apparent density)")
+        return
+    covered = b.y1 <= s.water.level or any(
+        w.x0 < b.x1 and w.x1 > b.x0 and w.y0 <= b.y1 <= w.y1 for w in s.water_blocks)
+    if not covered:
+        raise SceneError(f"{key}.y1 = {b.y1} is out of range: allowed <= water.level = {s.water.level} "
+                         f"(a block reaching above the water needs {key}.volume = 'pores')")
 
 
 def _on_the_lattice(key, value, dr):

@@ -48,9 +48,10 @@ def neighbours_predicted(s):
 
 
 def density_and_surface(s):
-    """(5) ρ* at r* for fluid and wall particles; (20) free surface where ρ* < β ρ0, with two
+    """(5) ρ* at r* for fluid and wall particles; (20) free surface where ρ* < β ρ0 (the particle's
+    rest density, `State.rest_density`), with two
     tests on the fluid's ∇·r* = −Σ_j V_j r_ij·∇_i W_ij (2 where the kernel support is full):
-    - not where ∇·r* ≥ ``numerics.interior_divergence``, with the rest volumes V_j = m_j/ρ0: the
+    - not where ∇·r* ≥ ``numerics.interior_divergence``, with the rest volumes V_j = m_j/ρ0_j: the
       support is full, and a ρ* below β ρ0 there is the particles' disorder inside the water, not
       a surface; with V_j = m_j/ρ_j a droplet of a few particles would count as full;
     - also where ∇·r* < ``numerics.surface_divergence``, with V_j = m_j/ρ_j (Lind et al. 2012):
@@ -58,11 +59,11 @@ def density_and_surface(s):
     The reasons and the lattice values of the thresholds are in the README (the numerical method)."""
     P, numerics, nf, pairs = s.particles, s.scene.numerics, s.n_fluid, s.neighbours.pairs
     operators.density(s.n_rows, P.m, kernel_value(s.kernel, 0.0, s.h), pairs.ptr, pairs.nbr, pairs.w, P.rho)
-    s.surface[:] = P.rho < numerics.beta * s.scene.water.density
+    s.surface[:] = P.rho < numerics.beta * s.rest_density
     s.surface[s.n_rows:] = False
     if not (numerics.interior_divergence or numerics.surface_divergence):
         return
-    operators.position_divergence(nf, P.m, P.rho, s.scene.water.density, s.xs, s.ys, pairs.ptr, pairs.nbr,
+    operators.position_divergence(nf, P.m, P.rho, s.rest_density, s.xs, s.ys, pairs.ptr, pairs.nbr,
                                   pairs.gx, pairs.gy, s.div_r_own, s.div_r_rest)
     if numerics.interior_divergence:
         s.surface[:nf] &= s.div_r_rest < numerics.interior_divergence
@@ -74,8 +75,8 @@ def pressure_solve(s):
     """(11), then the dummies mirror their wall particles' pressure. The free-surface particles
     carry ``s.surface_pressure``."""
     P, sc = s.particles, s.scene
-    report = s.pressure.solve(s.n_rows, P.m, P.rho, sc.water.density, s.dt, s.surface, s.neighbours.pairs,
-                              s.us, s.vs, sc.numerics.density_weight, P.p, s.surface_pressure)
+    report = s.pressure.solve(s.n_rows, P.m, P.rho, s.rest_density, s.expansion, sc.water.density, s.dt, s.surface,
+                              s.neighbours.pairs, s.us, s.vs, sc.numerics.density_weight, P.p, s.surface_pressure)
     if report.residual > max(sc.numerics.tolerance, 1e-12) * 10 or not np.isfinite(report.residual):
         raise Unstable(f"step {s.step}, t = {s.t:.4f} s: pressure solve did not converge "
                        f"(residual {report.residual:.3g} after {report.iterations} iterations)")
@@ -102,9 +103,9 @@ def corrected_corrector(s):
     P, nf, nr, wet, pairs = s.particles, s.n_fluid, s.n_rows, s.wet, s.neighbours.pairs
     wet[nf:nr] = ~s.surface[nf:nr]
     wet[nr:] = wet[P.parent[nr:]]
-    close = CLOSE_PAIR * s.scene.numerics.dr
+    close2 = (CLOSE_PAIR * s.scene.numerics.dr) ** 2 * (s.scene.water.density / s.rest_density)  # spacing² ∝ 1/n̄
     operators.corrected_pressure_acceleration(nf, P.m, P.rho, s.scene.water.density, P.p, s.surface_pressure,
-                                              close**2, s.xs, s.ys, wet, pairs.ptr, pairs.nbr, pairs.gx,
+                                              close2, s.xs, s.ys, wet, pairs.ptr, pairs.nbr, pairs.gx,
                                               pairs.gy, s.ax, s.ay)
     _advance(s)
 

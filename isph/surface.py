@@ -1,7 +1,8 @@
 """Free-surface elevation measured from the particles, used by the run and by the analysis.
 
 At a station x the water surface is where the kernel-smoothed fluid volume fraction
-c(y) = Σ_j V_j W(|(x, y) − r_j|, h), V_j = dr², first falls through 1/2 going up from inside the
+c(y) = Σ_j V_j W(|(x, y) − r_j|, h), V_j = dr² (dr²/n in a block whose pores hold the water,
+`isph.porous.pore_fraction`), first falls through 1/2 going up from inside the
 water (for particles filling cells of side dr up to a flat surface this is exactly the top of the
 cells; drops above the water are not counted). η = y − level.
 """
@@ -15,11 +16,11 @@ from isph.kernels import kernel_value
 
 @jit
 def _fraction(xq, y, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume):
-    """c(y) at the station xq from the particles lo..hi-1 (sorted by x)."""
+    """c(y) at the station xq from the particles lo..hi-1 (sorted by x, as their ``volume``)."""
     c = 0.0
     for j in range(lo, hi):
         r = np.sqrt((xq - x_sorted[j]) ** 2 + (y - ys_sorted_by_x[j]) ** 2)
-        c += volume * kernel_value(kernel, r, h)
+        c += volume[j] * kernel_value(kernel, r, h)
     return c
 
 
@@ -59,26 +60,28 @@ def _elevations(ys_sorted_by_x, x_sorted, stations, h, kernel, volume):
     return out
 
 
-def surface_height(x, y, stations, dr, h, kernel):
-    """y of the free surface above each station (NaN where no water is within 2h)."""
+def surface_height(x, y, stations, dr, h, kernel, volume=None):
+    """y of the free surface above each station (NaN where no water is within 2h); ``volume``:
+    each particle's share of the medium, dr² where not given."""
     order = np.argsort(x, kind="stable")
-    return _elevations(y[order], x[order], np.asarray(stations, float), h, kernel, dr * dr)
+    volume = np.full(x.size, dr * dr) if volume is None else volume[order]
+    return _elevations(y[order], x[order], np.asarray(stations, float), h, kernel, volume)
 
 
-def crest(x, y, dr, h, kernel, level, depth):
+def crest(x, y, dr, h, kernel, level, depth, volume=None):
     """Crest height H above ``level`` and crest position x_c: the least-squares fit of
     η = H sech²(k (x − x_c)), the form of (25), to the surface on stations dr apart over the crest
     ± 1.44/k0 (where (25) is above a fifth of its height; k0 = √(3H/(4d³)) from the peak). The
     highest point of the particle surface alone jumps by up to a particle spacing as surface
     particles rise and settle; the fit uses the whole crest, with a soft-L1 loss of scale dr/4 so
-    that one particle lifted above the others moves it little."""
+    that one particle lifted above the others moves it little. ``volume`` as in `surface_height`."""
     coarse = np.arange(x.min() + 2 * dr, x.max() - 2 * dr, 4 * dr)
-    eta = surface_height(x, y, coarse, dr, h, kernel) - level
+    eta = surface_height(x, y, coarse, dr, h, kernel, volume) - level
     k_peak = int(np.nanargmax(eta))
     peak, x_peak = max(eta[k_peak], dr), coarse[k_peak]
     k0 = np.sqrt(3.0 * peak / (4.0 * depth**3))
     stations = np.arange(x_peak - 1.44 / k0, x_peak + 1.44 / k0, dr)
-    eta = surface_height(x, y, stations, dr, h, kernel) - level
+    eta = surface_height(x, y, stations, dr, h, kernel, volume) - level
     wet = np.isfinite(eta)
     stations, eta = stations[wet], eta[wet]
 

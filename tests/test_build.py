@@ -13,6 +13,8 @@ POROUS = ["porous_media", "neighbours_now", "predictor", "porous_drag", "interfa
           "corrected_corrector", "wall_contact", "health_check"]
 NO_INTERFACE = [s for s in POROUS if s not in ("interface_velocity", "interface_pressure")]
 
+PORES = NO_INTERFACE[:NO_INTERFACE.index("neighbours_predicted") + 1] + ["pore_density"] \
+    + NO_INTERFACE[NO_INTERFACE.index("neighbours_predicted") + 1:]
 STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("solitary_rigid", ()): RIGID,
     ("still_tank", ()): RIGID,
@@ -20,6 +22,8 @@ STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("dam_break_porous", ()): POROUS,
     ("dam_break_obstacle", ()): POROUS,
     ("darcy_column", ()): NO_INTERFACE,
+    ("porous_dam_break", ()): PORES,
+    ("porous_filling", ()): PORES,
     ("solitary_rigid", ("numerics.pressure_gradient=symmetric",)):
         [s if s != "corrected_corrector" else "corrector" for s in RIGID],
     ("solitary_rigid", ("numerics.wall_contact=false",)): [s for s in RIGID if s != "wall_contact"],

@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from isph.analysis import inside_solids, open_result, profile, submerged_surface, time_averaged_pressure
+from isph.analysis import (inside_solids, open_result, profile, read_measured_surface, settled_level,
+                           submerged_surface, time_averaged_pressure)
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "results"
@@ -219,3 +220,35 @@ def test_dam_break_against_a_block():
             s = summary(name)
             assert (f"{name.split('__')[-1]}: {s['status']}; at most {max(s['inside_solids']['count'])} inside "
                     f"the block") in html
+
+
+def test_against_an_experiment():
+    """The experiment page: the case compares at every measured time it ran to, each simulated
+    surface is inside the tank, and at each time it is closer to the measurement than the water
+    left where it stood at t = 0 (the reservoir's level behind the dam, the thin layer beyond), so
+    that the RMS it prints says what the flow did; the water volume within 1 % of its start
+    (issue 16's bar); every friction and spacing run summarised with the times it reached."""
+    measured = read_measured_surface(ROOT / "data" / "reference" / "liu1999_free_surface.csv")
+    s = summary("porous_dam_break")
+    sc = s["scene"]
+    reached = [t for t in measured if t <= sc["numerics"]["t_end"] + 1e-9]
+    assert sorted(float(t) for t in s["measured_surface"]) == sorted(reached) and reached
+    reservoir = sc["water_blocks"][0]
+    for t, c in s["measured_surface"].items():
+        x, y = np.array(c["x"]), np.array(c["simulated"])
+        assert np.all(np.isfinite(y)) and np.all((y > 0) & (y < sc["tank"]["height"]))
+        still = np.where(x < reservoir["x1"], reservoir["y1"], sc["water"]["level"])
+        assert c["rms"] < np.sqrt(np.mean((still - np.array(c["measured"])) ** 2)), t
+    assert s["water_volume_change_percent"] <= 1.0
+    for path in (RESULTS / "runs").glob("pores_*__porous_dam_break__*.nc"):
+        assert "measured_surface" in summary(path.stem)
+
+
+def test_water_into_a_dry_porous_box():
+    """The experiment page's filling figure: the gauges over the box end within half a row of the
+    pores' particles of V/(n L), the level the pores holding the water give."""
+    ds = open_result(RESULTS / "runs" / "porous_filling.nc")
+    sc = ds.attrs["scene"]
+    box, water = sc.porous[0], sc.water_blocks[0]
+    level = settled_level(ds)
+    assert abs(level - (water.y1 - water.y0) / box.porosity) <= sc.numerics.dr / (2 * np.sqrt(box.porosity))

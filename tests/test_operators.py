@@ -17,16 +17,24 @@ from isph.pressure import PressureSolver, assemble
 from isph.scene import load_scene
 
 DR, RHO0 = 0.01, 1000.0
+
+
+def rest(n):
+    """Rest densities of open water, and no expansion (isph.pressure.assemble)."""
+    return np.full(n, RHO0), np.zeros(n)
 H = 1.3 * DR
 CLOSE2 = (stepper.CLOSE_PAIR * DR) ** 2  # the stepper's close-pair distance, squared
 
 
-def lattice(n=40):
-    X, Y = np.meshgrid((np.arange(n) + 0.5) * DR, (np.arange(n) + 0.5) * DR, indexing="ij")
+def lattice(n=40, spacing=DR):
+    """A square lattice of n × n particles of the mass (4) of spacing DR; a wider ``spacing`` is
+    the lattice of pores that hold the water (isph.porous)."""
+    X, Y = np.meshgrid((np.arange(n) + 0.5) * spacing, (np.arange(n) + 0.5) * spacing, indexing="ij")
     x, y = X.ravel(), Y.ravel()
-    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, n * DR + 0.05, n * DR + 0.05, 2 * H))
+    side = n * spacing
+    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, side + 0.05, side + 0.05, 2 * H))
     m = np.full(x.size, lattice_mass(RHO0, DR, H, 0))
-    inner = (x > 0.1) & (x < n * DR - 0.1) & (y > 0.1) & (y < n * DR - 0.1)
+    inner = (x > 0.1) & (x < side - 0.1) & (y > 0.1) & (y < side - 0.1)
     return x, y, pairs, m, inner
 
 
@@ -35,12 +43,34 @@ def test_laplacian_of_quadratic_field():
     x, y, pairs, m, inner = lattice()
     n = x.size
     zeros = np.zeros(n)
-    indptr, indices, data, _ = assemble(n, m, np.full(n, RHO0), RHO0, 1e-3, np.zeros(n, bool),
+    indptr, indices, data, _ = assemble(n, m, np.full(n, RHO0), *rest(n), RHO0, 1e-3, np.zeros(n, bool),
                                         pairs.ptr, pairs.nbr, pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0)
     A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
     laplacian = -(A @ (RHO0 * (x**2 + 2 * y**2))) / m
     assert laplacian[inner] == pytest.approx(6.0, rel=1e-3)
     assert abs(A - A.T).max() == 0.0
+
+
+def test_laplacian_in_pores_is_over_the_waters_density():
+    """Where pores of porosity 0.49 hold the water the particles are DR/0.7 apart and their kernel
+    sum is 0.49 ρ0 (the rest density); the velocity correction there is −∇p/ρ0, so the PPE's
+    Laplacian of p = ρ0 (x² + 2y²) must be ∇²p/ρ0 = 6 still, not 6/n. The kernel sum of the wider
+    lattice matches n ρ0 to 0.04 % (h = 1.3 DR). The Laplacian, exact to 1e-3 at h = 1.3 spacings
+    (above), is 1.7 % low at this lattice's 0.91 spacings (measured): the bar of 5 % holds that and
+    is far from the factor 1/n of a Laplacian over the apparent density."""
+    porosity = 0.49
+    x, y, pairs, m, inner = lattice(spacing=DR / np.sqrt(porosity))
+    n = x.size
+    zeros = np.zeros(n)
+    rho = np.empty(n)
+    density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
+    assert rho[inner] == pytest.approx(porosity * RHO0, rel=1e-3)
+    indptr, indices, data, _ = assemble(n, m, rho, np.full(n, porosity * RHO0), zeros, RHO0, 1e-3,
+                                        np.zeros(n, bool), pairs.ptr, pairs.nbr, pairs.f, pairs.gx, pairs.gy,
+                                        zeros, zeros, 1.0)
+    A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
+    laplacian = -(A @ (RHO0 * (x**2 + 2 * y**2))) / m
+    assert laplacian[inner] == pytest.approx(6.0, rel=0.05)
 
 
 def test_pressure_gradient_of_hydrostatic_field():
@@ -65,7 +95,7 @@ def test_corrected_gradient_holds_the_free_surface_row_where_the_symmetric_one_g
     density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
     p = RHO0 * 9.8 * (0.4 - y)
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, CLOSE2, x, y, np.ones(n, bool), pairs.ptr,
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), x, y, np.ones(n, bool), pairs.ptr,
                                     pairs.nbr, pairs.gx, pairs.gy, ax, ay)
     assert ay == pytest.approx(9.8, rel=1e-9)
     assert np.abs(ax).max() < 1e-9
@@ -85,7 +115,7 @@ def test_corrected_gradient_leaves_out_the_particles_that_are_not_wet():
     p = RHO0 * 9.8 * (0.4 - y)
     p[~wet] = 1e6
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, CLOSE2, x, y, wet, pairs.ptr, pairs.nbr,
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), x, y, wet, pairs.ptr, pairs.nbr,
                                     pairs.gx, pairs.gy, ax, ay)
     assert ay[wet] == pytest.approx(9.8, rel=1e-9)
 
@@ -100,7 +130,7 @@ def test_corrected_gradient_pushes_a_close_pair_apart_and_keeps_its_momentum():
     pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
     n = x.size
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, CLOSE2, x, y,
+    corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, np.full(n, CLOSE2), x, y,
                                     np.ones(n, bool), pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, ax, ay)
     assert ax[i] < 0 < ax[j] and ax[i] == pytest.approx(-ax[j], rel=1e-12)
     others = np.setdiff1d(np.arange(n), [i, j])
@@ -115,7 +145,7 @@ def divergence_and_density(x, y):
     m = np.full(n, lattice_mass(RHO0, DR, H, 0))
     rho, own, rest = np.empty(n), np.empty(n), np.empty(n)
     density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
-    position_divergence(n, m, rho, RHO0, x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, own, rest)
+    position_divergence(n, m, rho, np.full(n, RHO0), x, y, pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, own, rest)
     return own, rest, rho
 
 
@@ -197,8 +227,9 @@ def test_ppe_solvers_agree_with_sparse_direct(method):
     surface = y > 0.28  # top row: Dirichlet p = 0
     zeros = np.zeros(n)
     p = np.zeros(n)
-    report = PressureSolver(method, 1e-8, 5000).solve(n, m, rho, RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p)
-    indptr, indices, data, b = assemble(n, m, rho, RHO0, 1e-3, surface, pairs.ptr, pairs.nbr, pairs.f,
+    report = PressureSolver(method, 1e-8, 5000).solve(n, m, rho, *rest(n), RHO0, 1e-3, surface, pairs, zeros, zeros,
+                                                      1.0, p)
+    indptr, indices, data, b = assemble(n, m, rho, *rest(n), RHO0, 1e-3, surface, pairs.ptr, pairs.nbr, pairs.f,
                                         pairs.gx, pairs.gy, zeros, zeros, 1.0)
     exact = spla.spsolve(sp.csr_matrix((data, indices, indptr), shape=(n, n)).tocsc(), b)
     assert report.residual < 1e-7
@@ -216,9 +247,9 @@ def test_ppe_with_a_surface_pressure_solves_the_equations_with_the_surface_held_
     surface = y > 0.28
     zeros = np.zeros(n)
     p = np.zeros(n)
-    PressureSolver("direct", 1e-8, 1).solve(n, m, rho, RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p,
+    PressureSolver("direct", 1e-8, 1).solve(n, m, rho, *rest(n), RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p,
                                             RHO0 * 9.8 * DR / 2)
-    indptr, indices, data, b = assemble(n, m, rho, RHO0, 1e-3, np.zeros(n, bool), pairs.ptr, pairs.nbr,
+    indptr, indices, data, b = assemble(n, m, rho, *rest(n), RHO0, 1e-3, np.zeros(n, bool), pairs.ptr, pairs.nbr,
                                         pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0)
     full = sp.csr_matrix((data, indices, indptr), shape=(n, n))
     assert np.all(p[surface] == RHO0 * 9.8 * DR / 2)

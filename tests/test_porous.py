@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from isph.analysis import open_result
-from isph.porous import drag_factor, explicit_limit
+from isph.analysis import open_result, settled_level
+from isph.particles import FLUID, build_particles
+from isph.porous import block_permeability, drag_factor, explicit_limit, friction_coefficients
+from isph.scene import load_scene
 from isph.theory import forchheimer, hydraulic_conductivity, permeability
 from test_runs import finished_run, run_cli
 
@@ -14,6 +16,51 @@ def test_permeability_and_forchheimer_coefficient_to_the_papers_digits():
     k_p = permeability(0.39, 0.0055)
     assert round(k_p * 1e7, 3) == 0.102
     assert round(forchheimer(0.39, 0.0055, k_p), 2) == 0.51
+
+
+def test_engelund_friction_is_van_gents_gradient_on_the_filter_velocity(scenes):
+    """(17)'s −(a + b|u|)u on the pore velocity u is −g I, I = A u_f + B|u_f|u_f the hydraulic
+    gradient on the filter velocity u_f = n u (van Gent 1995), and the block's k_p gives (17)'s
+    Darcy term ν n/k_p."""
+    dam = load_scene(scenes / "porous_dam_break.toml").porous[0]
+    n, d, alpha, beta, nu, g = dam.porosity, dam.grain_diameter, dam.alpha, dam.beta, 1e-6, 9.8
+    A = alpha * (1 - n) ** 2 / n**3 * nu / (g * d**2)
+    B = beta * (1 - n) / n**3 / (g * d)
+    a, b = friction_coefficients(dam, nu)
+    for u in (0.01, 0.3, 2.0):
+        u_f = n * u
+        assert (a + b * u) * u == pytest.approx(g * (A * u_f + B * u_f * u_f), rel=1e-12)
+    assert a == pytest.approx(nu * n / block_permeability(dam), rel=1e-12)
+
+
+def test_pores_hold_their_share_of_the_water(scenes):
+    """In a block whose pores hold the water each particle stands for dr² of water: the dam's
+    0.025 m of water, n of its volume, is its particles' count × dr² to within one of their rows."""
+    sc = load_scene(scenes / "porous_dam_break.toml")
+    dam, dr = sc.porous[0], sc.numerics.dr
+    P = build_particles(sc, sc.numerics.h, 0)
+    fluid = P.kind == FLUID
+    inside = dam.contains(P.x[fluid], P.y[fluid])
+    pore_water = dam.porosity * (dam.x1 - dam.x0) * sc.water.level
+    row = dam.porosity * (dam.x1 - dam.x0) * (dr * dr / (dam.porosity * (dam.x1 - dam.x0) / round(
+        (dam.x1 - dam.x0) * np.sqrt(dam.porosity) / dr)))
+    assert abs(np.count_nonzero(inside) * dr * dr - pore_water) <= row
+    outside = fluid & ~dam.contains(P.x, P.y)
+    assert np.count_nonzero(outside) * dr * dr == pytest.approx(
+        0.29 * 0.35 + (sc.tank.length - 0.29 - (dam.x1 - dam.x0)) * sc.water.level, rel=1e-9)
+
+
+def test_water_run_into_dry_pores_stands_at_the_level_its_volume_and_porosity_give(tmp_path_factory, scenes):
+    """porous_filling.toml: 0.03 m of water over a dry box of porosity 0.5 must come to rest at
+    0.06 m (as much block as water, the paper's count, would put it at 0.03 m). The level, the
+    mean of the gauges over the last 0.5 s, within half a row of the pores' particles,
+    dr/(2√n): the surface of a particle lattice is known to its spacing."""
+    ds = finished_run(tmp_path_factory, scenes / "porous_filling.toml")
+    sc = ds.attrs["scene"]
+    box, water = sc.porous[0], sc.water_blocks[0]
+    expected = (water.y1 - water.y0) / box.porosity
+    level = settled_level(ds)
+    assert abs(level - expected) <= sc.numerics.dr / (2 * np.sqrt(box.porosity))
 
 
 @pytest.mark.parametrize("dt", [1e-4, 1e-3, 1e-2, 1.0])

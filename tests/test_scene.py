@@ -41,11 +41,27 @@ BAD_POROUS = [  # the same, on the porous scene
     ("interface.width=-0.01", "interface.width"),
     ("interface.model='gui'", "interface.model"),
     ("numerics.drag='implicit-ish'", "numerics.drag"),
+    ("porous.alpha=200", "porous[0].alpha"),  # a key the paper's law does not read
+]
+
+
+BAD_PORES = [  # the same, on the emergent porous dam (Engelund's law, pores holding the water)
+    ("porous.x1=1.0", "porous[0]"),  # outside the tank
+    ("porous.porosity=1.0", "porous[0].porosity"),
+    ("porous.law='ergun'", "porous[0].law"),
+    ("porous.permeability=1e-8", "porous[0].permeability"),  # a key Engelund's law does not read
+    ("porous.alpha=0", "porous[0].alpha"),
+    ("porous.beta=-1.1", "porous[0].beta"),
+    ("porous.grain_diameter=0", "porous[0].grain_diameter"),
+    ("porous.volume='bulk'", "porous[0].volume"),
+    ("porous.volume='block'", "porous[0].y1"),  # the paper's block must start under water
+    ("numerics.pressure_gradient='symmetric'", "porous[0].volume"),
 ]
 
 
 @pytest.mark.parametrize("scene, override, words", [("solitary_rigid.toml", *b) for b in BAD]
-                         + [("solitary_porous.toml", *b) for b in BAD_POROUS])
+                         + [("solitary_porous.toml", *b) for b in BAD_POROUS]
+                         + [("porous_dam_break.toml", *b) for b in BAD_PORES])
 def test_bad_value_is_rejected_with_the_key_named(scenes, scene, override, words):
     with pytest.raises(SceneError) as err:
         load_scene(scenes / scene, [override])
@@ -67,11 +83,12 @@ def test_overrides_and_defaults_resolve(scenes):
     assert s.numerics.dr == 0.02 and s.numerics.kernel == "cubic" and s.wave_depth == 0.2
 
 
-@pytest.mark.parametrize("override", ["numerics.dr=0", "initial.amplitude=0.2", "numerics.bogus=1",
-                                      "numerics.dt=0.05", "numerics.t_end=-1"])
-def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, override):
+@pytest.mark.parametrize("scene, override", [("solitary_rigid", o) for o in (
+    "numerics.dr=0", "initial.amplitude=0.2", "numerics.bogus=1", "numerics.dt=0.05", "numerics.t_end=-1")]
+    + [("porous_dam_break", o) for o in ("porous.alpha=0", "porous.x1=1.0", "porous.permeability=1e-8")])
+def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, scene, override):
     out = tmp_path / "x.nc"
-    proc = run_cli(scenes / "solitary_rigid.toml", out, override)
+    proc = run_cli(scenes / f"{scene}.toml", out, override)
     assert proc.returncode == 2
     assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
     assert not out.exists()

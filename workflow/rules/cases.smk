@@ -38,6 +38,7 @@ rule summary:
     input:
         run="results/runs/{run}.nc",
         rigid=lambda w: "results/runs/solitary_rigid.nc" if w.run == "solitary_porous" else [],
+        measured=lambda w: MEASURED.get(SCENES[w.run].name, []),
     output:
         "results/summaries/{run}.json",
     benchmark:

@@ -45,6 +45,7 @@ def _same_as(scenes):
 
 
 SAME_AS = _same_as(SCENES)
+MEASURED = {"porous_dam_break": "data/reference/liu1999_free_surface.csv"}  # scene: its measured free surface
 SIMULATED = [name for name in RUNS if name not in SAME_AS]
 
 

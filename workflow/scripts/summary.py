@@ -2,11 +2,12 @@
 
 import json
 
-from isph.analysis import (inside_solids, open_result, porous_validation, rigid_validation, submerged_surface,
-                           water_level, water_volume_change)
+from isph.analysis import (against_measured_surface, inside_solids, open_result, porous_validation,
+                           read_measured_surface, rigid_validation, submerged_surface, water_level,
+                           water_volume_change)
 
 
-def summarise(path, rigid_path=None):
+def summarise(path, rigid_path=None, measured_path=None):
     ds = open_result(path)
     at, sc = ds.attrs, ds.attrs["scene"]
     out = {"status": at["status"], "failure": at.get("failure"), "scene": sc.to_dict(),
@@ -19,6 +20,8 @@ def summarise(path, rigid_path=None):
            "ppe_iterations_mean": float(ds["ppe_iterations"].mean()),
            "water_level": water_level(ds), "submerged_surface": submerged_surface(ds),
            "inside_solids": inside_solids(ds), "water_volume_change_percent": water_volume_change(ds)}
+    if measured_path:
+        out["measured_surface"] = against_measured_surface(ds, read_measured_surface(measured_path))
     if at["status"] == "complete" and sc.initial.kind == "solitary":
         out["rigid"] = rigid_validation(ds)
         if sc.porous:
@@ -27,6 +30,7 @@ def summarise(path, rigid_path=None):
 
 
 if __name__ == "__main__" or "snakemake" in globals():
-    rigid = snakemake.input.rigid if snakemake.input.rigid else None  # noqa: F821
+    rigid = snakemake.input.rigid or None  # noqa: F821
+    measured = snakemake.input.measured or None  # noqa: F821
     with open(snakemake.output[0], "w") as f:  # noqa: F821
-        json.dump(summarise(snakemake.input.run, rigid), f, indent=1)  # noqa: F821
+        json.dump(summarise(snakemake.input.run, rigid, measured), f, indent=1)  # noqa: F821
