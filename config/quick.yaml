@@ -9,7 +9,7 @@ cases:
     overrides: ["numerics.dr=0.01"]
   porous_dam_break:          # the first two measured times; its 0.025 m of water needs dr = 0.005 m
     scene: data/scenes/porous_dam_break.toml
-    overrides: ["numerics.dr=0.005", "numerics.t_end=0.75", "output.times=[0.35, 0.75]"]
+    overrides: ["numerics.dr=0.005", "numerics.t_end=0.76", "output.times=[0.35, 0.75]"]  # frames 0.02 s apart
   porous_filling:
     scene: data/scenes/porous_filling.toml
     overrides: ["numerics.dr=0.005"]
