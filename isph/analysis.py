@@ -9,9 +9,8 @@ import xarray as xr
 from isph.kernels import KERNELS, kernel_value
 from isph.porous import block_permeability
 from isph.scene import Scene
-from isph.surface import surface_height
-from isph.theory import (hydraulic_conductivity, mean_relative_error, porous_wave_height, solitary_celerity,
-                         solitary_elevation)
+from isph.surface import fit_crest, surface_height
+from isph.theory import SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height
 
 VALIDATION_WINDOW = (0.1, 1.2)  # s: the paper's Figs 4-6 span
 PROFILE_EXTENT = 0.05  # profiles are compared where (25) exceeds this fraction of a
@@ -29,6 +28,25 @@ def _wave(scene):
     return scene.initial.amplitude, scene.wave_depth, scene.initial.crest_x, scene.water.gravity
 
 
+def reference_wave(scene):
+    """The run's own reference: the elevation η(x, t) and celerity of the wave it started from,
+    (25) for the paper's wave, the third-order solution for ``initial.theory = 'grimshaw'``."""
+    a, d, x0, g = _wave(scene)
+    elevation, celerity = SOLITARY_THEORIES[scene.initial.theory]
+    return (lambda x, t: elevation(x, t, a, d, x0, g)), float(celerity(a, d, g))
+
+
+def reference_crest_height(scene):
+    """The crest height `isph.surface.crest` would fit to the reference wave itself, on stations
+    dr apart: a for (25), whose form the fit has; 0.993 a for the third-order wave at a/d = 0.3,
+    which is not a sech² (the crest-height error compares like with like: the convergence page)."""
+    a, d, x0, _ = _wave(scene)
+    dr = scene.numerics.dr
+    k0 = np.sqrt(3.0 * a / (4.0 * d**3))
+    stations = np.arange(x0 - 1.44 / k0, x0 + 1.44 / k0, dr)
+    return fit_crest(stations, reference_wave(scene)[0](stations, 0.0), a, x0, k0, dr)[0]
+
+
 def profile(ds, t, spacing=None):
     """Free-surface elevation η(x) above the still-water level at the output time nearest t."""
     sc = ds.attrs["scene"]
@@ -43,10 +61,11 @@ def profile(ds, t, spacing=None):
 
 
 def profile_rms(ds, t):
-    """RMS of η − (25) over the wave's extent (where (25) > 5 % of a), divided by a."""
-    a, d, x0, g = _wave(ds.attrs["scene"])
+    """RMS of η − the run's reference wave over the wave's extent (where the reference > 5 % of a),
+    divided by a."""
+    a = ds.attrs["scene"].initial.amplitude
     x, eta, t_out = profile(ds, t)
-    ref = solitary_elevation(x, t_out, a, d, x0, g)
+    ref = reference_wave(ds.attrs["scene"])[0](x, t_out)
     inside = (ref > PROFILE_EXTENT * a) & np.isfinite(eta)
     return float(np.sqrt(np.mean((eta[inside] - ref[inside]) ** 2)) / a)
 
@@ -110,16 +129,18 @@ def crest_history(ds, window=VALIDATION_WINDOW):
 
 
 def rigid_validation(ds):
-    """The paper's rigid-bed checks: crest celerity, crest-height error (%), profile RMS / a."""
-    a, d, _, g = _wave(ds.attrs["scene"])
+    """The paper's rigid-bed checks against the run's reference wave (`reference_wave`): crest
+    celerity, crest-height error (%), profile RMS / a."""
     t, height, position = crest_history(ds)
     celerity = float(np.polyfit(t, position, 1)[0])
-    theory = float(solitary_celerity(a, d, g))
+    theory = reference_wave(ds.attrs["scene"])[1]
+    height_theory = reference_crest_height(ds.attrs["scene"])
     times = [float(tt) for tt in ds["time"].values if tt >= VALIDATION_WINDOW[0] - 1e-9]
     return {
         "celerity": celerity, "celerity_theory": theory,
         "celerity_error_percent": 100.0 * (celerity - theory) / theory,
-        "crest_height_mre_percent": mean_relative_error(height, np.full_like(height, a)),
+        "crest_height_theory": height_theory,
+        "crest_height_mre_percent": mean_relative_error(height, np.full_like(height, height_theory)),
         "profile_rms_over_a": {f"{tt:g}": profile_rms(ds, tt) for tt in times},
     }
 
@@ -182,7 +203,8 @@ def describe(path):
         lines.append(f"  failure: {at.get('failure')}")
     if at["scene"].initial.kind == "solitary" and ds["sample_time"].values.max() >= VALIDATION_WINDOW[1] - 1e-6:
         v = rigid_validation(ds)
-        lines.append(f"  against (25): celerity {v['celerity']:.4f} m/s vs {v['celerity_theory']:.4f} "
+        reference = "(25)" if at["scene"].initial.theory == "paper" else "the third-order wave"
+        lines.append(f"  against {reference}: celerity {v['celerity']:.4f} m/s vs {v['celerity_theory']:.4f} "
                      f"({v['celerity_error_percent']:+.2f} %), crest-height error "
                      f"{v['crest_height_mre_percent']:.2f} %")
         lines.append("  profile RMS / a: " + ", ".join(f"t={k}: {r:.3f}"

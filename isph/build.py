@@ -3,7 +3,7 @@ the typed state each stage shares, and the list of stages the scene's physics ne
 
 import numpy as np
 
-from isph import porous, stepper, walls
+from isph import porous, shifting, stepper, walls
 from isph.health import Health, health_check
 from isph.kernels import KERNELS
 from isph.neighbours import Grid, NeighbourList
@@ -32,6 +32,7 @@ def stages_for(scene):
         (porous.averaged_interface_pressure, has_porous and interface == "averaged"),
         (stepper.corrector, not corrected),
         (stepper.corrected_corrector, corrected),
+        (shifting.shifting, numerics.shifting),
         (walls.wall_contact, numerics.wall_contact),
         (health_check, True),
     ]
@@ -67,5 +68,6 @@ def build(scene):
         xs=P.x.copy(), ys=P.y.copy(), us=P.u.copy(), vs=P.v.copy(), ax=np.zeros(P.n), ay=np.zeros(P.n),
         surface=np.zeros(P.n, bool), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
         wet=np.ones(P.n, bool), walls=walls.WallContact(walls.solid_boxes(scene)) if numerics.wall_contact else None,
-        porous=porous.PorousBed.of(scene) if scene.porous else None)
+        porous=porous.PorousBed.of(scene) if scene.porous else None,
+        shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None)
     return state, stepper.Stepper(state, stages_for(scene))

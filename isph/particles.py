@@ -14,7 +14,7 @@ from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from isph.kernels import kernel_value
-from isph.theory import solitary_elevation
+from isph.theory import SOLITARY_THEORIES, grimshaw_velocity
 
 FLUID, WALL, DUMMY = 0, 1, 2
 KIND_NAMES = {FLUID: "fluid", WALL: "wall", DUMMY: "dummy"}
@@ -70,8 +70,8 @@ def _water(scene, X, Y, layers):
     s = scene
     eta = np.zeros_like(X)
     if s.initial.kind == "solitary":
-        eta = solitary_elevation(X, 0.0, s.initial.amplitude, s.wave_depth, s.initial.crest_x,
-                                 s.water.gravity)
+        elevation, _ = SOLITARY_THEORIES[s.initial.theory]
+        eta = elevation(X, 0.0, s.initial.amplitude, s.wave_depth, s.initial.crest_x, s.water.gravity)
     inside = (layers == 0) & (X > 0) & (X < s.tank.length) & (Y > 0) & (Y < s.tank.height)
     under_wave = Y < s.water.level + eta
     water = under_wave.copy()
@@ -80,14 +80,17 @@ def _water(scene, X, Y, layers):
     return water & inside, under_wave, eta
 
 
-def _initial_velocity(scene, eta):
-    """(26) u = η √(g/d), or the Boussinesq-consistent u = c η/(d + η); zero in porous blocks."""
+def _initial_velocity(scene, X, Y, eta):
+    """(u, v) of the wave: (26) u = η √(g/d) or the Boussinesq-consistent u = c η/(d + η), v = 0,
+    for the paper's wave; the third-order wave's own (u, v) (`isph.theory.grimshaw_velocity`)."""
     g, d, a = scene.water.gravity, scene.wave_depth, scene.initial.amplitude
     if scene.initial.kind != "solitary":
-        return np.zeros_like(eta)
+        return np.zeros_like(eta), np.zeros_like(eta)
+    if scene.initial.theory == "grimshaw":
+        return grimshaw_velocity(X, Y - (scene.water.level - d), 0.0, a, d, scene.initial.crest_x, g)
     if scene.initial.velocity == "paper":
-        return eta * np.sqrt(g / d)
-    return np.sqrt(g * (d + a)) * eta / (d + eta)
+        return eta * np.sqrt(g / d), np.zeros_like(eta)
+    return np.sqrt(g * (d + a)) * eta / (d + eta), np.zeros_like(eta)
 
 
 def lattice_mass(rho0, dr, h, kernel):
@@ -111,12 +114,15 @@ def build_particles(scene, h, kernel):
     in_porous = np.zeros_like(water)
     for b in scene.porous:
         in_porous |= b.contains(X, Y)
-    u0 = np.where(under_wave & ~in_porous, _initial_velocity(scene, eta), 0.0)
+    moving = under_wave & ~in_porous  # the wave's velocity; zero in porous blocks
+    u0, v0 = (np.where(moving, c, 0.0) for c in _initial_velocity(scene, X, Y, eta))
     groups = [(water, FLUID), ((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
     x = np.concatenate([X[mask] for mask, _ in groups])
     y = np.concatenate([Y[mask] for mask, _ in groups])
     kind = np.concatenate([np.full(np.count_nonzero(mask), k, np.int8) for mask, k in groups])
-    u = np.concatenate([u0[water], np.zeros(np.count_nonzero(kind != FLUID))])
+    still = np.zeros(np.count_nonzero(kind != FLUID))
+    u = np.concatenate([u0[water], still])
+    v = np.concatenate([v0[water], still])
     parent = np.full(x.size, -1, np.int64)
     walls = np.flatnonzero(kind == WALL)
     dummies = np.flatnonzero(kind == DUMMY)
@@ -127,5 +133,5 @@ def build_particles(scene, h, kernel):
     rho0, g = scene.water.density, scene.water.gravity
     m = np.full(x.size, lattice_mass(rho0, scene.numerics.dr, h, kernel))
     p = np.where(kind == FLUID, rho0 * g * np.maximum(scene.water.level - y, 0.0), 0.0)
-    return Particles(x=x, y=y, u=u, v=np.zeros_like(x), p=p, rho=np.full_like(x, rho0), m=m,
+    return Particles(x=x, y=y, u=u, v=v, p=p, rho=np.full_like(x, rho0), m=m,
                      kind=kind, parent=parent)

@@ -12,6 +12,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from isph.theory import GRIMSHAW_LIMIT, grimshaw_velocity
+
 SOLITARY_LIMIT = 0.78  # highest a/d of a solitary wave (Longuet-Higgins & Fenton 1974: 0.83; 0.78 breaking)
 
 
@@ -47,8 +49,11 @@ class Initial:
     amplitude: float = _spec("solitary-wave amplitude a (m)", 0.0, ge=0.0)
     depth: float = _spec("depth d in (25)-(26) (m); 0 means the still-water level", 0.0, ge=0.0)
     crest_x: float = _spec("initial crest position (m)", 0.0, ge=0.0)
-    velocity: str = _spec("initial velocity: (26) u = η√(g/d), or the Boussinesq u = cη/(d+η)",
-                          "paper", choices=("paper", "boussinesq"))
+    velocity: str = _spec("initial velocity of the paper's wave (25): (26) u = η√(g/d), or the Boussinesq "
+                          "u = cη/(d+η); the third-order wave has its own", "paper", choices=("paper", "boussinesq"))
+    theory: str = _spec("the solitary wave, its initial fields and the reference of the run: the paper's "
+                        "first-order (25)-(26), or Grimshaw's (1971) third-order solution of the Euler equations",
+                        "paper", choices=("paper", "grimshaw"))
 
 
 @dataclass(frozen=True)
@@ -102,6 +107,10 @@ class Numerics:
                                    "kernel-corrected form over the wet particles (Bonet & Lok 1999)",
                                    "corrected", choices=("symmetric", "corrected"))
     wall_contact: bool = _spec("hold fluid particles dr/4 inside the tank walls (the wall_contact stage)", True)
+    shifting: bool = _spec("Fickian particle shifting with its free-surface treatment and Taylor velocity "
+                           "correction (Lind et al. 2012; the shifting stage)", False)
+    shifting_coefficient: float = _spec("A in the shifting's diffusion coefficient D = A h² (Lind et al. 2012: 0.5)",
+                                        0.5, gt=0.0, le=2.0)
     drag: str = _spec("integration of the porous friction over a step", "exact",
                       choices=("exact", "explicit"))
     solver: str = _spec("pressure solver", "amg", choices=("amg", "cg", "direct"))
@@ -291,6 +300,12 @@ def check_scene(s):
         if a / d > SOLITARY_LIMIT:
             raise SceneError(f"initial.amplitude / depth = {a / d:.3g} is out of range: allowed <= "
                              f"{SOLITARY_LIMIT} (the solitary-wave limit)")
+        if s.initial.theory == "grimshaw" and a / d > GRIMSHAW_LIMIT:
+            raise SceneError(f"initial.amplitude / depth = {a / d:.3g} is out of range: allowed <= "
+                             f"{GRIMSHAW_LIMIT} for initial.theory = 'grimshaw' (its third order holds no higher)")
+        if s.initial.theory == "grimshaw" and s.initial.velocity != "paper":
+            raise SceneError(f"initial.velocity = {s.initial.velocity!r} is out of range: allowed only with "
+                             "initial.theory = 'paper' (the third-order wave has its own velocity)")
         if not 0 < s.initial.crest_x < L:
             raise SceneError(f"initial.crest_x = {s.initial.crest_x} is out of range: allowed 0 < x < {L}")
         if s.water.level + a > H:
@@ -322,10 +337,13 @@ def _on_the_lattice(key, value, dr):
 
 
 def initial_speed(s):
-    """Largest speed of the initial condition: (26) or the Boussinesq form at the crest."""
+    """Largest speed of the initial condition: (26), the Boussinesq form, or the third-order wave,
+    at the crest's surface."""
     if s.initial.kind != "solitary":
         return 0.0
     a, d, g = s.initial.amplitude, s.wave_depth, s.water.gravity
+    if s.initial.theory == "grimshaw":
+        return float(grimshaw_velocity(0.0, d + a, 0.0, a, d, 0.0, g)[0])
     if s.initial.velocity == "paper":
         return a * math.sqrt(g / d)
     return math.sqrt(g * (d + a)) * a / (d + a)

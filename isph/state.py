@@ -1,6 +1,6 @@
 """What one step shares between its stages: a `State` of typed fields, each owned by the module
 whose physics it is. `isph.build` makes it from a scene; the stages (`isph.stepper`,
-`isph.porous`, `isph.walls`, `isph.health`) read and write it; `isph.run` carries it from step to
+`isph.porous`, `isph.walls`, `isph.shifting`, `isph.health`) read and write it; `isph.run` carries it from step to
 step, and a checkpoint pickles it whole."""
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ if TYPE_CHECKING:
     from isph.porous import PorousBed
     from isph.pressure import PressureSolver
     from isph.scene import Scene
+    from isph.shifting import Shifting
     from isph.walls import WallContact
 
 
@@ -51,6 +52,7 @@ class State:
     wet: np.ndarray  # particles the corrected gradient sums over (isph.stepper.corrected_corrector)
     walls: WallContact | None = None
     porous: PorousBed | None = None
+    shifting: Shifting | None = None
     t: float = 0.0
     step: int = 0
     dt: float = 0.0

@@ -79,6 +79,12 @@ def crest(x, y, dr, h, kernel, level, depth):
     k0 = np.sqrt(3.0 * peak / (4.0 * depth**3))
     stations = np.arange(x_peak - 1.44 / k0, x_peak + 1.44 / k0, dr)
     eta = surface_height(x, y, stations, dr, h, kernel) - level
+    return fit_crest(stations, eta, peak, x_peak, k0, dr)
+
+
+def fit_crest(stations, eta, peak, x_peak, k0, dr):
+    """The fit of `crest` to the elevations ``eta`` at ``stations`` (NaN where dry), started from
+    the peak's height, position and k0; returns the crest height and position."""
     wet = np.isfinite(eta)
     stations, eta = stations[wet], eta[wet]
 

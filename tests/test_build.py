@@ -15,6 +15,11 @@ NO_INTERFACE = [s for s in POROUS if s not in ("interface_velocity", "interface_
 
 STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("solitary_rigid", ()): RIGID,
+    ("solitary_exact", ()): RIGID,
+    ("solitary_rigid", ("numerics.shifting=true",)):
+        RIGID[:RIGID.index("corrected_corrector") + 1] + ["shifting"] + RIGID[RIGID.index("wall_contact"):],
+    ("solitary_porous", ("numerics.shifting=true",)):
+        POROUS[:POROUS.index("corrected_corrector") + 1] + ["shifting"] + POROUS[POROUS.index("wall_contact"):],
     ("still_tank", ()): RIGID,
     ("solitary_porous", ()): POROUS,
     ("dam_break_porous", ()): POROUS,
@@ -42,6 +47,6 @@ def test_stage_names_in_order(scenes, scene, sets):
 
 def test_a_rigid_scene_has_no_porous_state_and_a_switched_off_stage_no_counter(scenes):
     state, _ = build(load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", "numerics.wall_contact=false"]))
-    assert state.porous is None and state.walls is None
+    assert state.porous is None and state.walls is None and state.shifting is None
     state, _ = build(load_scene(scenes / "solitary_porous.toml", ["numerics.dr=0.02"]))
     assert len(state.porous.friction) == 1 and state.walls.held == 0

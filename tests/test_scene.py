@@ -28,6 +28,15 @@ BAD = [  # (override, words the message must contain)
     ("output.gauges=[7.0]", "output.gauges"),
     ("tank.colour='red'", "tank.colour"),
     ("nosection.key=1", "--set"),
+    ("initial.theory='tanaka'", "initial.theory"),
+    ("numerics.shifting_coefficient=0", "numerics.shifting_coefficient"),
+    ("numerics.shifting_coefficient=2.5", "numerics.shifting_coefficient"),
+    ("numerics.shifting='yes'", "numerics.shifting"),
+]
+
+BAD_EXACT = [  # the third-order wave's own limits
+    ("initial.amplitude=0.1", "initial.amplitude / depth"),  # a/d = 0.5 > GRIMSHAW_LIMIT
+    ("initial.velocity='boussinesq'", "initial.velocity"),
 ]
 
 
@@ -45,7 +54,8 @@ BAD_POROUS = [  # the same, on the porous scene
 
 
 @pytest.mark.parametrize("scene, override, words", [("solitary_rigid.toml", *b) for b in BAD]
-                         + [("solitary_porous.toml", *b) for b in BAD_POROUS])
+                         + [("solitary_porous.toml", *b) for b in BAD_POROUS]
+                         + [("solitary_exact.toml", *b) for b in BAD_EXACT])
 def test_bad_value_is_rejected_with_the_key_named(scenes, scene, override, words):
     with pytest.raises(SceneError) as err:
         load_scene(scenes / scene, [override])
@@ -72,6 +82,16 @@ def test_overrides_and_defaults_resolve(scenes):
 def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, override):
     out = tmp_path / "x.nc"
     proc = run_cli(scenes / "solitary_rigid.toml", out, override)
+    assert proc.returncode == 2
+    assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("override", ["initial.theory='tanaka'", "initial.amplitude=0.1",
+                                      "numerics.shifting_coefficient=-1"])
+def test_cli_exits_2_and_writes_nothing_for_the_exact_wave_and_shifting(tmp_path, scenes, override):
+    out = tmp_path / "x.nc"
+    proc = run_cli(scenes / "solitary_exact.toml", out, override)
     assert proc.returncode == 2
     assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
     assert not out.exists()
