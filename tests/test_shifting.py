@@ -1,0 +1,93 @@
+"""The shifting stage on a disordered still tank: it orders the particles, keeps them in the
+water and out of the walls, and moves no particle along the free surface's normal."""
+
+import numpy as np
+import pytest
+
+from isph import stepper
+from isph.build import build
+from isph.scene import load_scene
+from isph.kernels import kernel_value
+from isph.shifting import MAX_SHIFT, shift_vectors, shifting
+
+JITTER = 0.15  # / dr: a disorder like the travelling wave's (ρ* of 886-1267 at dr = 0.005 m, README)
+
+
+def disordered_tank(scenes, *sets):
+    scene = load_scene(scenes / "still_tank.toml", ["numerics.dr=0.02", "numerics.shifting=true", *sets])
+    state, _ = build(scene)
+    P, nf, dr = state.particles, state.n_fluid, scene.numerics.dr
+    rng = np.random.default_rng(15)
+    P.x[:nf] += rng.uniform(-JITTER, JITTER, nf) * dr
+    P.y[:nf] += rng.uniform(-JITTER, JITTER, nf) * dr
+    return state
+
+
+def shift(state, times):
+    """``times`` shifting stages, each after the density and free surface at the positions."""
+    for _ in range(times):
+        state.xs[:], state.ys[:] = state.particles.x, state.particles.y
+        stepper.neighbours_predicted(state)
+        stepper.density_and_surface(state)
+        shifting(state)
+    state.xs[:], state.ys[:] = state.particles.x, state.particles.y
+    stepper.neighbours_predicted(state)
+    stepper.density_and_surface(state)
+
+
+def interior_density_spread(state):
+    """Standard deviation of ρ*/ρ0 over the fluid more than 3 dr from the surface and the walls."""
+    sc, P, nf = state.scene, state.particles, state.n_fluid
+    dr, L, level = sc.numerics.dr, sc.tank.length, sc.water.level
+    x, y = P.x[:nf], P.y[:nf]
+    deep = (x > 3 * dr) & (x < L - 3 * dr) & (y > 3 * dr) & (y < level - 3 * dr)
+    return float(np.std(P.rho[:nf][deep] / sc.water.density))
+
+
+def test_shifting_orders_a_disordered_lattice(scenes):
+    """Twenty shifts take the interior spread of ρ*/ρ0 to under half of the disorder's (measured:
+    0.044 to 0.016); every shift is within the cap of MAX_SHIFT dr."""
+    state = disordered_tank(scenes)
+    shift(state, 0)
+    before = interior_density_spread(state)
+    shift(state, 20)
+    after = interior_density_spread(state)
+    assert after < 0.5 * before, (before, after)
+    assert np.hypot(state.shifting.dx, state.shifting.dy).max() <= MAX_SHIFT * 0.02 * (1 + 1e-12)
+
+
+def test_no_particle_is_shifted_out_of_the_water_or_into_a_wall(scenes):
+    """Over 50 shifts the top of the water stays where it was (within a twentieth of dr: the
+    surface particles move along it, not across), and every fluid particle stays inside the tank's
+    walls and bed, the wall particles' centres 0.5 dr outside the fluid's first row."""
+    state = disordered_tank(scenes)
+    sc, P, nf = state.scene, state.particles, state.n_fluid
+    dr, L = sc.numerics.dr, sc.tank.length
+    top = P.y[:nf].max()
+    shift(state, 50)
+    x, y = P.x[:nf], P.y[:nf]
+    assert y.max() <= top + 0.05 * dr
+    assert x.min() > 0.0 and x.max() < L and y.min() > 0.0
+
+
+def test_the_surface_treatment_removes_the_push_out_of_the_water(scenes):
+    """Fick's shift alone pushes the surface particles out of the water, down the concentration
+    gradient across the surface; with the treatment (no shift along the normal) their mean upward
+    shift is under a tenth of that (measured: 0.14 dr up without, 0.004 dr down with)."""
+    state = disordered_tank(scenes)
+    shift(state, 0)
+    P, nf, sc = state.particles, state.n_fluid, state.scene
+    pairs = state.neighbours.update(P.x, P.y)
+    top = state.surface[:nf].copy()
+
+    def upward(surface):
+        dx, dy, du, dv = (np.zeros(nf) for _ in range(4))
+        shift_vectors(nf, nf, P.m, P.rho, P.u, P.v, surface, kernel_value(state.kernel, sc.numerics.dr, state.h),
+                      sc.numerics.shifting_coefficient * state.h**2, MAX_SHIFT * sc.numerics.dr, pairs.ptr,
+                      pairs.nbr, pairs.w, pairs.gx, pairs.gy, dx, dy, du, dv)
+        return float(np.mean(dy[top]))
+
+    free = upward(np.zeros_like(state.surface))
+    treated = upward(state.surface)
+    assert free > 0.05 * sc.numerics.dr * MAX_SHIFT
+    assert abs(treated) < 0.1 * free, (free, treated)
