@@ -6,6 +6,7 @@ chapters:
   - file: porous
   - file: flow
   - file: sensitivity
+  - file: convergence
   - file: cost
   - file: stability
   - file: reproduce

@@ -43,6 +43,11 @@ HEADERS = {  # column: header with its units
     "error %": "height error (%)", "celerity error %": "celerity error (%)", "wall s": "wall time (s, one core)",
     "PPE its": "PPE iterations a step", "max Courant": "max Courant number", "first symptom": "first symptom",
     "time": "t (s)", "profile_rms_over_a": "RMS(η − (25)) / a", "steps": "steps", "steps above (21)": "steps above (21)", "wall contacts": "wall contacts (particle-steps)",
+    "sweep": "sweep", "profile_rms": "profile RMS at 1.2 s / a", "ppe_iterations": "PPE iterations a step",
+    "submerged_surface": "flagged > 3 dr deep (most)", "water_volume_change_percent": "volume change (%)",
+    "points": "spacings", "monotone": "falls at every refinement", "order": "observed order p",
+    "order_error": "± p (standard error)", "height_ratio_limit": "H/H_ref as dr → 0 (Richardson)",
+    "height_ratio_limit_error": "± (standard error)", "richardson_order": "order of the Richardson fit",
 }
 
 

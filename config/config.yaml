@@ -4,6 +4,7 @@
 cases:                       # run name: scene file
   solitary_rigid: data/scenes/solitary_rigid.toml
   solitary_porous: data/scenes/solitary_porous.toml
+  solitary_exact: data/scenes/solitary_exact.toml   # the convergence case: the third-order wave
   still_tank: data/scenes/still_tank.toml
   darcy_column: data/scenes/darcy_column.toml
   dam_break_porous: data/scenes/dam_break_porous.toml
@@ -25,6 +26,21 @@ sweeps:
     key: numerics.dr
     values: [0.02, 0.0125, 0.01, 0.008, 0.005]   # each a whole fraction of the depths (scene check)
     overrides: ["numerics.dt=0"]
+  convergence:               # the exact wave, with shifting: the method's own error (convergence page)
+    cases: [solitary_exact]
+    key: numerics.dr
+    values: [0.02, 0.0125, 0.01, 0.008, 0.005]
+    overrides: ["numerics.dt=0", "numerics.shifting=true"]
+  convergence_no_shifting:   # the same without shifting
+    cases: [solitary_exact]
+    key: numerics.dr
+    values: [0.02, 0.0125, 0.01, 0.008, 0.005]
+    overrides: ["numerics.dt=0", "numerics.shifting=false"]
+  dr_shifting:               # the paper's two cases' dr sweep with shifting
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.dr
+    values: [0.02, 0.0125, 0.01, 0.008, 0.005]
+    overrides: ["numerics.dt=0", "numerics.shifting=true"]
   tolerance:                 # relative residual of the pressure solve: what accuracy it buys
     cases: [solitary_rigid, solitary_porous]
     key: numerics.tolerance
@@ -56,6 +72,42 @@ sweeps:
     key: porous.porosity
     values: [0.2, 0.39, 0.6, 0.9]
     overrides: ["numerics.dr=0.02"]
+  # The stability study again with shifting on (stability page, "With shifting")
+  friction_exact_shifting:
+    cases: [solitary_porous]
+    key: porous.grain_diameter
+    values: [0.0055, 0.001, 0.0005, 0.0002]
+    overrides: ["numerics.dr=0.02", "numerics.drag=exact", "numerics.shifting=true"]
+  friction_explicit_shifting:
+    cases: [solitary_porous]
+    key: porous.grain_diameter
+    values: [0.0055, 0.001, 0.0005, 0.0002]
+    overrides: ["numerics.dr=0.02", "numerics.drag=explicit", "numerics.shifting=true"]
+  amplitude_shifting:
+    cases: [solitary_rigid, solitary_porous]
+    key: initial.amplitude
+    values: [0.02, 0.04, 0.06, 0.09, 0.12]
+    overrides: ["numerics.dr=0.02", "numerics.shifting=true"]
+  courant_shifting:
+    cases: [solitary_rigid]
+    key: numerics.courant
+    values: [0.05, 0.1, 0.2, 0.4, 0.7, 1.0]
+    overrides: ["numerics.dr=0.02", "numerics.dt=0", "numerics.dt_max=0.05", "numerics.shifting=true"]
+  porosity_shifting:
+    cases: [solitary_porous]
+    key: porous.porosity
+    values: [0.2, 0.39, 0.6, 0.9]
+    overrides: ["numerics.dr=0.02", "numerics.shifting=true"]
+  long_run_shifting:         # the long run exactly as below, with shifting
+    cases: [solitary_rigid]
+    key: numerics.shifting
+    values: ["true"]
+    overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05",
+                "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
+  still_tank_shifting:       # the hydrostatic tank with shifting
+    cases: [still_tank]
+    key: numerics.shifting
+    values: ["true"]
   long_run:                  # 10 s, with reflections from the end wall
     cases: [solitary_rigid]
     key: numerics.t_end
@@ -143,6 +195,11 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]   # spacing: at dr = 0.02 m (20) seldom flags inside
     key: numerics.interior_divergence
     values: [1.9, 0]
+  shifting:                   # particle shifting against none (the default)
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.shifting
+    values: ["true", "false"]
+    overrides: ["numerics.dr=0.02"]
   pressure_gradient:          # the kernel-corrected gradient against the paper's symmetric one
     cases: [solitary_rigid, solitary_porous]
     key: numerics.pressure_gradient

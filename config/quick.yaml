@@ -2,6 +2,7 @@
 cases:
   solitary_rigid: data/scenes/solitary_rigid.toml
   solitary_porous: data/scenes/solitary_porous.toml
+  solitary_exact: data/scenes/solitary_exact.toml
   still_tank: data/scenes/still_tank.toml
   dam_break_porous: data/scenes/dam_break_porous.toml  # 6 s at dr = 0.02 m, for the flow page
   dam_break_obstacle:        # its 0.04 m of water needs dr <= 0.01 m (four particles across)
@@ -24,6 +25,29 @@ sweeps:
     key: numerics.dr
     values: [0.04, 0.025, 0.02]
     overrides: ["numerics.dt=0"]
+  convergence:
+    cases: [solitary_exact]
+    key: numerics.dr
+    values: [0.04, 0.025, 0.02]
+    overrides: ["numerics.dt=0", "numerics.shifting=true"]
+  convergence_no_shifting:
+    cases: [solitary_exact]
+    key: numerics.dr
+    values: [0.04, 0.025, 0.02]
+    overrides: ["numerics.dt=0", "numerics.shifting=false"]
+  dr_shifting:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.dr
+    values: [0.04, 0.025, 0.02]
+    overrides: ["numerics.dt=0", "numerics.shifting=true"]
+  shifting:
+    cases: [solitary_rigid, solitary_porous]
+    key: numerics.shifting
+    values: ["true", "false"]
+  still_tank_shifting:
+    cases: [still_tank]
+    key: numerics.shifting
+    values: ["true"]
   tolerance:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.tolerance

@@ -141,6 +141,7 @@ def rigid_validation(ds):
         "celerity_error_percent": 100.0 * (celerity - theory) / theory,
         "crest_height_theory": height_theory,
         "crest_height_mre_percent": mean_relative_error(height, np.full_like(height, height_theory)),
+        "height_ratio_mean": float(np.mean(height) / height_theory),
         "profile_rms_over_a": {f"{tt:g}": profile_rms(ds, tt) for tt in times},
     }
 
@@ -230,6 +231,7 @@ def porous_validation(ds, rigid=None):
     theory = porous_wave_height(x, a, d, bed.y1 - bed.y0, K, g)
     out = {"K": K, "k_p": k_p, "x_range": [float(x.min()), float(x.max())],
            "height_mre_percent": mean_relative_error(height, theory),
+           "height_ratio_mean": float(np.mean(height / theory)),
            "x": x.tolist(), "height": height.tolist(), "theory": theory.tolist(), "t": t.tolist()}
     if rigid is not None:
         rt, rh, _ = crest_history(rigid, (VALIDATION_WINDOW[0], sc.numerics.t_end))

@@ -219,3 +219,47 @@ def test_dam_break_against_a_block():
             s = summary(name)
             assert (f"{name.split('__')[-1]}: {s['status']}; at most {max(s['inside_solids']['count'])} inside "
                     f"the block") in html
+
+
+CONVERGENCE_SWEEPS = [("convergence", "solitary_exact"), ("convergence_no_shifting", "solitary_exact"),
+                      ("dr", "solitary_rigid"), ("dr_shifting", "solitary_rigid"),
+                      ("dr", "solitary_porous"), ("dr_shifting", "solitary_porous")]
+
+
+def test_convergence_page_tables():
+    """The convergence page's figure and tables: each of its six sweeps has two or more finished
+    spacings with finite errors, and an observed order and a Richardson limit; the shifted runs
+    keep the water's volume Σ m/ρ within the issue's 1 %."""
+    rows = table("convergence")
+    orders = {(r["sweep"], r["case"]): r for r in table("orders")}
+    for key in CONVERGENCE_SWEEPS:
+        mine = [r for r in rows if (r["sweep"], r["case"]) == key and r["status"] == "complete"]
+        assert len(mine) >= 2, key
+        assert all(np.isfinite(float(r["error_percent"])) for r in mine)
+        if key[1] != "solitary_porous":
+            assert all(np.isfinite(float(r["profile_rms"])) for r in mine)
+        assert np.isfinite(float(orders[key]["order"])) and np.isfinite(float(orders[key]["height_ratio_limit"]))
+    for r in rows:
+        if r["shifting"] == "True" and r["status"] == "complete":
+            assert float(r["water_volume_change_percent"]) < 1.0, r["run"]
+
+
+def test_convergence_page_shows_the_exact_cases_numbers():
+    finest = min((r for r in table("convergence") if r["sweep"] == "convergence" and r["status"] == "complete"),
+                 key=lambda r: float(r["dr"]))
+    html = (ROOT / "book" / "_build" / "html" / "convergence.html").read_text()
+    assert f"{float(finest['error_percent']):.2f}" in html
+
+
+def test_shifting_keeps_the_hydrostatic_tank():
+    """The hydrostatic tank with shifting: bed pressure within 2 % of ρ g d and speeds under the
+    issue's 5 mm/s after 1 s, as without."""
+    from isph.analysis import bed_pressure
+
+    ds = open_result(RESULTS / "runs" / "still_tank_shifting__still_tank__true.nc")
+    sc = ds.attrs["scene"]
+    assert ds.attrs["status"] == "complete" and sc.numerics.shifting
+    assert bed_pressure(ds, 1.0) == pytest.approx(sc.water.density * sc.water.gravity * sc.water.level, rel=0.02)
+    last = ds.isel(time=-1)
+    fluid = ds["kind"].values == 0
+    assert np.hypot(last["u"].values[fluid], last["v"].values[fluid]).max() <= 0.005

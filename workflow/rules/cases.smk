@@ -47,11 +47,12 @@ rule summary:
 
 
 rule tables:
-    """Sweep tables: interface width and model; dr and solver tolerance (error against wall time)."""
+    """Sweep tables: interface width and model; dr and solver tolerance (error against wall time);
+    the convergence sweeps and their observed orders."""
     input:
         expand("results/summaries/{run}.json", run=RUNS),
     output:
-        **{table: f"results/tables/{table}.csv" for table in TABLES},
+        **{table: f"results/tables/{table}.csv" for table in [*TABLES, "orders"]},
     benchmark:
         "results/benchmarks/tables.tsv"
     params:

@@ -68,5 +68,6 @@ def sweep_runs(*sweeps):
 
 # the sweep tables (results/tables/<table>.csv) and the runs in each
 TABLES = {"interface": [c for c in ["solitary_porous"] if c in RUNS] + sweep_runs("interface_width", "interface_model"),
-          "dr": sweep_runs("dr"), "tolerance": sweep_runs("tolerance")}
-TABLE_FILES = expand("results/tables/{table}.csv", table=TABLES)
+          "dr": sweep_runs("dr"), "tolerance": sweep_runs("tolerance"),
+          "convergence": sweep_runs("convergence", "convergence_no_shifting", "dr", "dr_shifting")}
+TABLE_FILES = expand("results/tables/{table}.csv", table=[*TABLES, "orders"])  # orders: from the convergence table

@@ -1,9 +1,14 @@
 """Sweep tables from the per-run summaries: the interface layer (B, model), and dr and the solver
-tolerance with run time."""
+tolerance with run time; the convergence sweeps with each run's errors, and from them the observed
+orders and the Richardson limits (`isph.convergence`)."""
 
 import csv
 import json
 from pathlib import Path
+
+from isph.convergence import observed_order, richardson
+
+CONVERGENCE_TIME = "1.2"  # s: the output time of the profile RMS in the convergence table (the paper's last profile)
 
 
 def _load(name):
@@ -31,6 +36,46 @@ def _row(name, summary):
             "particle_steps": summary["particle_steps"]}
 
 
+def _ratio(summary):
+    """Mean crest height over its reference ((27) over a porous bed, else the run's wave)."""
+    part = summary.get("porous") or summary.get("rigid") or {}
+    return part.get("height_ratio_mean")
+
+
+def _convergence_row(name, summary):
+    """A dr-sweep run: its sweep, whether it shifts, its errors and the pressure solve's effort."""
+    rigid = summary.get("rigid", {})
+    return {"run": name, "sweep": name.split("__")[0], "case": summary["scene"]["name"],
+            "dr": summary["scene"]["numerics"]["dr"], "shifting": summary["scene"]["numerics"]["shifting"],
+            "status": summary["status"], "error_percent": _error(summary),
+            "celerity_error_percent": rigid.get("celerity_error_percent"),
+            "profile_rms": rigid.get("profile_rms_over_a", {}).get(CONVERGENCE_TIME),
+            "height_ratio": _ratio(summary), "ppe_iterations": summary["ppe_iterations_mean"],
+            "submerged_surface": max(summary["submerged_surface"]["count"]),
+            "water_volume_change_percent": summary["water_volume_change_percent"],
+            "particles": summary["particles"], "steps": summary["steps"], "wall_seconds": summary["wall_seconds"]}
+
+
+def _orders(rows):
+    """Per sweep and case, over its complete runs: the observed order of the height error with its
+    standard error, whether the error falls at every refinement, and the Richardson limit of the
+    mean height ratio."""
+    out = []
+    for key in dict.fromkeys((r["sweep"], r["case"]) for r in rows):
+        done = sorted((r for r in rows if (r["sweep"], r["case"]) == key and r["status"] == "complete"),
+                      key=lambda r: -r["dr"])
+        dr = [r["dr"] for r in done]
+        errors = [r["error_percent"] for r in done]
+        order, order_error = observed_order(dr, errors)
+        limit = richardson(dr, [r["height_ratio"] for r in done])
+        out.append({"sweep": key[0], "case": key[1], "points": len(done),
+                    "monotone": all(b < a for a, b in zip(errors, errors[1:])),
+                    "order": order, "order_error": order_error,
+                    "height_ratio_limit": limit["limit"], "height_ratio_limit_error": limit["limit_error"],
+                    "richardson_order": limit["order"]})
+    return out
+
+
 def write(path, rows):
     with open(path, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -42,7 +87,12 @@ def main(tables, out):
     for table, names in tables.items():
         if not names:
             raise SystemExit(f"tables: no runs for the {table} table; the config needs its sweep")
-        write(out[table], [_row(n, _load(n)) for n in names])
+        if table == "convergence":
+            rows = [_convergence_row(n, _load(n)) for n in names]
+            write(out[table], rows)
+            write(out["orders"], _orders(rows))
+        else:
+            write(out[table], [_row(n, _load(n)) for n in names])
 
 
 main(snakemake.params.tables, snakemake.output)  # noqa: F821
