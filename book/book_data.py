@@ -47,7 +47,7 @@ HEADERS = {  # column: header with its units
     "submerged_surface": "flagged > 3 dr deep (most)", "water_volume_change_percent": "volume change (%)",
     "points": "spacings", "monotone": "falls at every refinement", "order": "observed order p",
     "order_error": "± p (standard error)", "height_ratio_limit": "H/H_ref as dr → 0 (Richardson)",
-    "height_ratio_limit_error": "± (standard error)", "richardson_order": "order of the Richardson fit",
+    "height_ratio_limit_error": "± (from ± p)", "richardson_order": "p of the extrapolation (the exact case's)",
 }
 
 

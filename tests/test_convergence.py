@@ -16,8 +16,8 @@ def test_observed_order_of_an_exact_power_and_its_error():
     assert abs(p - 1.5) < 3 * sigma and 0.01 < sigma < 0.3
 
 
-def test_richardson_recovers_the_limit_and_the_order():
-    r = richardson(DR, 0.97 + 0.4 * DR**2)
-    assert r["limit"] == pytest.approx(0.97, abs=1e-8) and r["order"] == pytest.approx(2.0, abs=1e-5)
-    two = richardson(DR[[0, 2]], 0.97 + 0.4 * DR[[0, 2]])
-    assert two["limit"] == pytest.approx(0.97, abs=1e-12)
+def test_richardson_recovers_the_limit_and_brackets_it():
+    limit, spread = richardson(DR, 0.97 + 0.4 * DR**2, 2.0, 0.5)
+    assert limit == pytest.approx(0.97, abs=1e-12)
+    assert 0 < spread < 0.4 * 0.005**2  # the p ± 0.5 limits straddle it by less than the finest term
+    assert np.isnan(richardson(DR, DR, np.nan)[0])

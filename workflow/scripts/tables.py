@@ -59,20 +59,29 @@ def _convergence_row(name, summary):
 def _orders(rows):
     """Per sweep and case, over its complete runs: the observed order of the height error with its
     standard error, whether the error falls at every refinement, and the Richardson limit of the
-    mean height ratio."""
+    mean height ratio from the two finest spacings, at the method's order: the exact case's, with
+    shifting as the sweep has it."""
+    def complete(key):
+        return sorted((r for r in rows if (r["sweep"], r["case"]) == key and r["status"] == "complete"),
+                      key=lambda r: -r["dr"])
+
+    def order_of(key):
+        done = complete(key)
+        return observed_order([r["dr"] for r in done], [r["error_percent"] for r in done])
+
+    method = {True: order_of(("convergence", "solitary_exact")),
+              False: order_of(("convergence_no_shifting", "solitary_exact"))}
     out = []
     for key in dict.fromkeys((r["sweep"], r["case"]) for r in rows):
-        done = sorted((r for r in rows if (r["sweep"], r["case"]) == key and r["status"] == "complete"),
-                      key=lambda r: -r["dr"])
-        dr = [r["dr"] for r in done]
+        done = complete(key)
         errors = [r["error_percent"] for r in done]
-        order, order_error = observed_order(dr, errors)
-        limit = richardson(dr, [r["height_ratio"] for r in done])
+        order, order_error = order_of(key)
+        p, p_error = method[bool(done and done[0]["shifting"])]
+        limit, limit_error = richardson([r["dr"] for r in done], [r["height_ratio"] for r in done], p, p_error)
         out.append({"sweep": key[0], "case": key[1], "points": len(done),
                     "monotone": all(b < a for a, b in zip(errors, errors[1:])),
-                    "order": order, "order_error": order_error,
-                    "height_ratio_limit": limit["limit"], "height_ratio_limit_error": limit["limit_error"],
-                    "richardson_order": limit["order"]})
+                    "order": order, "order_error": order_error, "richardson_order": p,
+                    "height_ratio_limit": limit, "height_ratio_limit_error": limit_error})
     return out
 
 
