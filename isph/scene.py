@@ -108,10 +108,9 @@ class Numerics:
                                    "corrected", choices=("symmetric", "corrected"))
     wall_contact: bool = _spec("hold fluid particles dr/4 inside the tank walls (the wall_contact stage)", True)
     shifting: bool = _spec("Fickian particle shifting with its free-surface treatment and Taylor velocity "
-                           "correction (Lind et al. 2012; the shifting stage)", False)
-    shifting_coefficient: float = _spec("A in the shifting's diffusion coefficient D = A h² (Lind et al. 2012: 0.5; "
-                                        "0.25 here, where 0.5 sets pairs of surface particles flipping every step: "
-                                        "README)", 0.25, gt=0.0, le=2.0)
+                           "correction (Lind et al. 2012; Skillen et al. 2013; the shifting stage)", False)
+    shifting_coefficient: float = _spec("A in the shifting's diffusion coefficient D = A h |u| Δt (Skillen et al. "
+                                        "2013 use 1-6)", 6.0, gt=0.0, le=20.0)
     drag: str = _spec("integration of the porous friction over a step", "exact",
                       choices=("exact", "explicit"))
     solver: str = _spec("pressure solver", "amg", choices=("amg", "cg", "direct"))

@@ -1,16 +1,19 @@
-"""Particle shifting: the Fickian shift of Lind et al. (2012, J. Comput. Phys. 231:1499) that
+"""Particle shifting: the Fickian shift of Lind et al. (2012, J. Comput. Phys. 231:1499), which
 moves each fluid particle down the gradient of the particle concentration, with its free-surface
-treatment and the Taylor correction of the shifted particle's velocity.
+treatment and the Taylor correction of the shifted particle's velocity, and with the diffusion
+coefficient of Skillen et al. (2013, Comput. Methods Appl. Mech. Engrg. 265:163), which scales
+with the particle's own motion over the step:
 
-    δr_i = −D ∇C_i,  ∇C_i = Σ_j V_j (1 + R (W_ij / W(dr))^4) ∇_i W_ij,  D = A h²,  R = 0.2,
+    δr_i = −D_i ∇C_i,  ∇C_i = Σ_j V_j (1 + R (W_ij / W(dr))^4) ∇_i W_ij,  D_i = A h |u_i| Δt,  R = 0.2,
 
-V_j = m_j/ρ_j over every neighbour (fluid, wall and dummy: a full support near a wall has
-∇C = 0, so nothing is pushed into it). At the free surface and within a kernel support of it
-(a particle flagged by (20) or with a flagged neighbour) only the part of δr along the surface
-is kept, δr − (δr·n) n with n = −Σ_j V_j ∇_i W_ij / |…| (Lind et al. 2012, §3.2): no shift
-along the normal, so the surface particles are neither pushed out of the water nor pulled
-into it. Then u_i ← u_i + δr_i·∇u_i, ∇u_i = Σ_j V_j (u_j − u_i) ⊗ ∇_i W_ij over the fluid
-neighbours (the walls' zero velocity is not the flow's). Why and what it buys: the convergence page.
+A = ``numerics.shifting_coefficient``, V_j = m_j/ρ0 over every neighbour (fluid, wall and dummy:
+a full support near a wall has ∇C = 0, so nothing is pushed into it). At the free surface and
+within a kernel support of it (a particle flagged by (20) or with a flagged neighbour) only the
+part of δr along the surface is kept, δr − (δr·n) n with n = −Σ_j V_j ∇_i W_ij / |…| (Lind et
+al. 2012): no shift along the normal, so the surface particles are neither pushed out of the
+water nor pulled into it. Then u_i ← u_i + δr_i·∇u_i, ∇u_i = Σ_j V_j (u_j − u_i) ⊗ ∇_i W_ij over
+the fluid neighbours (the walls' zero velocity is not the flow's). Why this D and these volumes,
+and what shifting buys: the README (the numerical method) and the convergence page.
 """
 
 from dataclasses import dataclass
@@ -27,21 +30,23 @@ MAX_SHIFT = 0.2  # / dr: one step's shift at most, so that no particle jumps pas
 
 @dataclass
 class Shifting:
-    """The shift of each fluid particle in the latest step (m), kept for the output's record."""
+    """The stage's work arrays: the latest step's shift of each fluid particle (m), which the tests
+    read, and the velocity gradient of its Taylor correction."""
 
     dx: np.ndarray
     dy: np.ndarray
+    grad: np.ndarray  # rows ∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y
 
     @classmethod
     def of(cls, n_fluid):
-        return cls(np.zeros(n_fluid), np.zeros(n_fluid))
+        return cls(np.zeros(n_fluid), np.zeros(n_fluid), np.zeros((4, n_fluid)))
 
 
 @pjit
-def shift_vectors(rows, n_fluid, m, rho, u, v, surface, w_dr, diffusion, cap, ptr, nbr, w, gx, gy, dx, dy,
-                  du, dv):
-    """δr_i (module docstring) into dx, dy and the Taylor correction δr_i·∇u_i into du, dv, for the
-    fluid particles 0..rows-1; the positions are left to the caller."""
+def shift_vectors(rows, n_fluid, m, rho0, u, v, surface, w_dr, diffusion, cap, ptr, nbr, w, gx, gy, dx, dy,
+                  grad):
+    """δr_i (module docstring), with D_i = ``diffusion[i]``, into dx, dy, and ∇u_i into the rows of
+    ``grad`` (∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y), for the fluid particles 0..rows-1."""
     for i in prange(rows):
         cx = 0.0
         cy = 0.0
@@ -54,7 +59,7 @@ def shift_vectors(rows, n_fluid, m, rho, u, v, surface, w_dr, diffusion, cap, pt
         vxy = 0.0
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
             j = np.uint32(nbr[k])
-            vj = m[j] / rho[j]
+            vj = m[j] / rho0
             c = vj * (1.0 + TENSILE * (w[k] / w_dr) ** 4)
             cx += c * gx[k]
             cy += c * gy[k]
@@ -66,8 +71,8 @@ def shift_vectors(rows, n_fluid, m, rho, u, v, surface, w_dr, diffusion, cap, pt
                 uxy += vj * (u[j] - u[i]) * gy[k]
                 vxx += vj * (v[j] - v[i]) * gx[k]
                 vxy += vj * (v[j] - v[i]) * gy[k]
-        sx = -diffusion * cx
-        sy = -diffusion * cy
+        sx = -diffusion[i] * cx
+        sy = -diffusion[i] * cy
         norm = np.sqrt(nx * nx + ny * ny)
         if near and norm > 0.0:
             along = (sx * nx + sy * ny) / norm**2
@@ -79,19 +84,21 @@ def shift_vectors(rows, n_fluid, m, rho, u, v, surface, w_dr, diffusion, cap, pt
             sy *= cap / size
         dx[i] = sx
         dy[i] = sy
-        du[i] = sx * uxx + sy * uxy
-        dv[i] = sx * vxx + sy * vxy
+        grad[0, i] = uxx
+        grad[1, i] = uxy
+        grad[2, i] = vxx
+        grad[3, i] = vxy
 
 
 def shifting(s):
     """Shift the fluid particles at r_{t+1} (module docstring) and correct their velocity."""
-    P, nf, numerics = s.particles, s.n_fluid, s.scene.numerics
+    P, nf, numerics, sh = s.particles, s.n_fluid, s.scene.numerics, s.shifting
     pairs = s.neighbours.update(P.x, P.y)
-    du, dv = np.empty(nf), np.empty(nf)
-    shift_vectors(nf, nf, P.m, P.rho, P.u, P.v, s.surface, kernel_value(s.kernel, numerics.dr, s.h),
-                  numerics.shifting_coefficient * s.h**2, MAX_SHIFT * numerics.dr, pairs.ptr, pairs.nbr, pairs.w,
-                  pairs.gx, pairs.gy, s.shifting.dx, s.shifting.dy, du, dv)
-    P.x[:nf] += s.shifting.dx
-    P.y[:nf] += s.shifting.dy
-    P.u[:nf] += du
-    P.v[:nf] += dv
+    diffusion = numerics.shifting_coefficient * s.h * s.dt * np.hypot(P.u[:nf], P.v[:nf])
+    shift_vectors(nf, nf, P.m, s.scene.water.density, P.u, P.v, s.surface, kernel_value(s.kernel, numerics.dr, s.h),
+                  diffusion, MAX_SHIFT * numerics.dr, pairs.ptr, pairs.nbr, pairs.w,
+                  pairs.gx, pairs.gy, sh.dx, sh.dy, sh.grad)
+    P.x[:nf] += sh.dx
+    P.y[:nf] += sh.dy
+    P.u[:nf] += sh.dx * sh.grad[0] + sh.dy * sh.grad[1]
+    P.v[:nf] += sh.dx * sh.grad[2] + sh.dy * sh.grad[3]

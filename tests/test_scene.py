@@ -30,7 +30,7 @@ BAD = [  # (override, words the message must contain)
     ("nosection.key=1", "--set"),
     ("initial.theory='tanaka'", "initial.theory"),
     ("numerics.shifting_coefficient=0", "numerics.shifting_coefficient"),
-    ("numerics.shifting_coefficient=2.5", "numerics.shifting_coefficient"),
+    ("numerics.shifting_coefficient=25", "numerics.shifting_coefficient"),
     ("numerics.shifting='yes'", "numerics.shifting"),
 ]
 

@@ -11,6 +11,7 @@ from isph.kernels import kernel_value
 from isph.shifting import MAX_SHIFT, shift_vectors, shifting
 
 JITTER = 0.15  # / dr: a disorder like the travelling wave's (ρ* of 886-1267 at dr = 0.005 m, README)
+SPEED, DT = 0.4, 0.001  # m/s, s: the crest's particle speed and the paper's Δt, which set D = A h |u| Δt
 
 
 def disordered_tank(scenes, *sets):
@@ -20,6 +21,8 @@ def disordered_tank(scenes, *sets):
     rng = np.random.default_rng(15)
     P.x[:nf] += rng.uniform(-JITTER, JITTER, nf) * dr
     P.y[:nf] += rng.uniform(-JITTER, JITTER, nf) * dr
+    P.u[:nf] = SPEED  # a uniform stream: its Taylor correction is zero
+    state.dt = DT
     return state
 
 
@@ -45,20 +48,21 @@ def interior_density_spread(state):
 
 
 def test_shifting_orders_a_disordered_lattice(scenes):
-    """Twenty shifts take the interior spread of ρ*/ρ0 to under half of the disorder's (measured:
-    0.044 to 0.016); every shift is within the cap of MAX_SHIFT dr."""
+    """Forty shifts of a stream at the crest's speed (40 ms of flow) take the interior spread of
+    ρ*/ρ0 to under half of the disorder's (measured: 0.044 to 0.017); every shift is within the cap
+    of MAX_SHIFT dr."""
     state = disordered_tank(scenes)
     shift(state, 0)
     before = interior_density_spread(state)
-    shift(state, 20)
+    shift(state, 40)
     after = interior_density_spread(state)
     assert after < 0.5 * before, (before, after)
     assert np.hypot(state.shifting.dx, state.shifting.dy).max() <= MAX_SHIFT * 0.02 * (1 + 1e-12)
 
 
 def test_no_particle_is_shifted_out_of_the_water_or_into_a_wall(scenes):
-    """Over 50 shifts the top of the water stays where it was (within a twentieth of dr: the
-    surface particles move along it, not across), and every fluid particle stays inside the tank's
+    """Over 50 shifts the top of the water stays where it was (within a twentieth of dr; measured:
+    0.008 dr lower: the surface particles move along it, not across), and every fluid particle stays inside the tank's
     walls and bed, the wall particles' centres 0.5 dr outside the fluid's first row."""
     state = disordered_tank(scenes)
     sc, P, nf = state.scene, state.particles, state.n_fluid
@@ -73,7 +77,7 @@ def test_no_particle_is_shifted_out_of_the_water_or_into_a_wall(scenes):
 def test_the_surface_treatment_removes_the_push_out_of_the_water(scenes):
     """Fick's shift alone pushes the surface particles out of the water, down the concentration
     gradient across the surface; with the treatment (no shift along the normal) their mean upward
-    shift is under a tenth of that (measured: 0.14 dr up without, 0.004 dr down with)."""
+    shift is under a tenth of that (measured: 0.061 dr up without, 0.001 dr down with)."""
     state = disordered_tank(scenes)
     shift(state, 0)
     P, nf, sc = state.particles, state.n_fluid, state.scene
@@ -81,13 +85,14 @@ def test_the_surface_treatment_removes_the_push_out_of_the_water(scenes):
     top = state.surface[:nf].copy()
 
     def upward(surface):
-        dx, dy, du, dv = (np.zeros(nf) for _ in range(4))
-        shift_vectors(nf, nf, P.m, P.rho, P.u, P.v, surface, kernel_value(state.kernel, sc.numerics.dr, state.h),
-                      sc.numerics.shifting_coefficient * state.h**2, MAX_SHIFT * sc.numerics.dr, pairs.ptr,
-                      pairs.nbr, pairs.w, pairs.gx, pairs.gy, dx, dy, du, dv)
+        dx, dy = np.zeros(nf), np.zeros(nf)
+        diffusion = np.full(nf, sc.numerics.shifting_coefficient * state.h * SPEED * DT)
+        shift_vectors(nf, nf, P.m, sc.water.density, P.u, P.v, surface, kernel_value(state.kernel, sc.numerics.dr,
+                      state.h), diffusion, MAX_SHIFT * sc.numerics.dr, pairs.ptr, pairs.nbr, pairs.w, pairs.gx,
+                      pairs.gy, dx, dy, np.zeros((4, nf)))
         return float(np.mean(dy[top]))
 
     free = upward(np.zeros_like(state.surface))
     treated = upward(state.surface)
-    assert free > 0.05 * sc.numerics.dr * MAX_SHIFT
+    assert free > 0.01 * sc.numerics.dr
     assert abs(treated) < 0.1 * free, (free, treated)
