@@ -47,6 +47,7 @@ def _convergence_row(name, summary):
     rigid = summary.get("rigid", {})
     return {"run": name, "sweep": name.split("__")[0], "case": summary["scene"]["name"],
             "dr": summary["scene"]["numerics"]["dr"], "shifting": summary["scene"]["numerics"]["shifting"],
+            "shifting_coefficient": summary["scene"]["numerics"]["shifting_coefficient"],
             "status": summary["status"], "error_percent": _error(summary),
             "celerity_error_percent": rigid.get("celerity_error_percent"),
             "profile_rms": rigid.get("profile_rms_over_a", {}).get(CONVERGENCE_TIME),
