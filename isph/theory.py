@@ -26,7 +26,7 @@ def grimshaw_celerity(a, d, g):
 
 
 def _grimshaw_phase(x, t, a, d, x0, g):
-    """ε, α d = √(3ε/4)(1 − 5ε/8 + 71ε²/128), and s² = sech²(α (x − x0 − ct)), tanh(α (x − x0 − ct))."""
+    """ε, α d = √(3ε/4)(1 − 5ε/8 + 71ε²/128), and s² = sech²(φ), tanh(φ), φ = α (x − x0 − ct)."""
     e = a / d
     alpha = np.sqrt(0.75 * e) * (1.0 - 5.0 * e / 8.0 + 71.0 * e**2 / 128.0) / d
     phase = alpha * (np.asarray(x, float) - x0 - grimshaw_celerity(a, d, g) * t)
@@ -47,7 +47,8 @@ def grimshaw_velocity(x, y, t, a, d, x0, g):
     P0 = ε S + ε²(S/4 − S²) + ε³(−19/40 S − S²/5 + 6/5 S³),
     P1 = ε²(−3/2 S + 9/4 S²) + ε³(3/2 S + 15/4 S² − 15/2 S³),
     P2 = ε³(3/8 S − 45/16 S² + 45/16 S³);
-    v from continuity with v = 0 on the bed, v = −∫₀^y ∂u/∂x dy = 2α S q d √(gd) Σ_k Y^(2k+1) P_k'(S)/(2k+1),
+    v from continuity with v = 0 on the bed,
+    v = −∫₀^y ∂u/∂x dy = 2α S q d √(gd) Σ_k Y^(2k+1) P_k'(S)/(2k+1),
     so that the pair is divergence-free to round-off."""
     e, alpha, S, q = _grimshaw_phase(x, t, a, d, x0, g)
     Y = np.asarray(y, float) / d
