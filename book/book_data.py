@@ -45,7 +45,9 @@ HEADERS = {  # column: header with its units
     "time": "t (s)", "profile_rms_over_a": "RMS(η − (25)) / a", "steps": "steps", "steps above (21)": "steps above (21)", "wall contacts": "wall contacts (particle-steps)",
     "sweep": "sweep", "profile_rms": "profile RMS at 1.2 s / a", "ppe_iterations": "PPE iterations a step",
     "submerged_surface": "flagged > 3 dr deep (most)", "water_volume_change_percent": "volume change (%)",
-    "points": "spacings", "monotone": "falls at every refinement", "order": "observed order p",
+    "points": "spacings", "initial_height_ratio": "H(0)/H_ref", "crest_cells": "a / dr",
+    "whole_crest_points": "spacings with a/dr whole", "order_whole_crest": "p over those",
+    "order_whole_crest_error": "± p over those", "monotone": "falls at every refinement", "order": "observed order p",
     "order_error": "± p (standard error)", "height_ratio_limit": "H/H_ref as dr → 0 (Richardson)",
     "height_ratio_limit_error": "± (from ± p)", "richardson_order": "p of the extrapolation (the exact case's)",
 }

@@ -24,22 +24,23 @@ sweeps:
   dr:                        # particle spacing, both beds, adaptive Δt = 0.1 dr/u_max
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr
-    values: [0.02, 0.0125, 0.01, 0.008, 0.005]   # each a whole fraction of the depths (scene check)
+    values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]   # whole fractions of the depths (scene
+    # check); a/dr is whole at 0.02, 0.01, 0.02/3 and 0.005 m (the convergence page)
     overrides: ["numerics.dt=0"]
   convergence:               # the exact wave, with shifting: the method's own error (convergence page)
     cases: [solitary_exact]
     key: numerics.dr
-    values: [0.02, 0.0125, 0.01, 0.008, 0.005]
+    values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
     overrides: ["numerics.dt=0", "numerics.shifting=true"]
   convergence_no_shifting:   # the same without shifting
     cases: [solitary_exact]
     key: numerics.dr
-    values: [0.02, 0.0125, 0.01, 0.008, 0.005]
+    values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
     overrides: ["numerics.dt=0", "numerics.shifting=false"]
   dr_shifting:               # the paper's two cases' dr sweep with shifting
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr
-    values: [0.02, 0.0125, 0.01, 0.008, 0.005]
+    values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
     overrides: ["numerics.dt=0", "numerics.shifting=true"]
   tolerance:                 # relative residual of the pressure solve: what accuracy it buys
     cases: [solitary_rigid, solitary_porous]

@@ -142,6 +142,7 @@ def rigid_validation(ds):
         "crest_height_theory": height_theory,
         "crest_height_mre_percent": mean_relative_error(height, np.full_like(height, height_theory)),
         "height_ratio_mean": float(np.mean(height) / height_theory),
+        "initial_height_ratio": float(ds["crest_height"].values[0] / height_theory),
         "profile_rms_over_a": {f"{tt:g}": profile_rms(ds, tt) for tt in times},
     }
 

@@ -51,10 +51,18 @@ def _convergence_row(name, summary):
             "status": summary["status"], "error_percent": _error(summary),
             "celerity_error_percent": rigid.get("celerity_error_percent"),
             "profile_rms": rigid.get("profile_rms_over_a", {}).get(CONVERGENCE_TIME),
-            "height_ratio": _ratio(summary), "ppe_iterations": summary["ppe_iterations_mean"],
+            "height_ratio": _ratio(summary), "initial_height_ratio": rigid.get("initial_height_ratio"),
+            "crest_cells": summary["scene"]["initial"]["amplitude"] / summary["scene"]["numerics"]["dr"],
+            "ppe_iterations": summary["ppe_iterations_mean"],
             "submerged_surface": max(summary["submerged_surface"]["count"]),
             "water_volume_change_percent": summary["water_volume_change_percent"],
             "particles": summary["particles"], "steps": summary["steps"], "wall_seconds": summary["wall_seconds"]}
+
+
+def _whole(cells):
+    """Whether the crest a spans a whole number of spacings: then the initial lattice's top cell
+    ends at the crest itself; otherwise the crest is cut or raised by up to dr/2 (the convergence page)."""
+    return abs(cells - round(cells)) < 1e-6
 
 
 def _orders(rows):
@@ -66,8 +74,8 @@ def _orders(rows):
         return sorted((r for r in rows if (r["sweep"], r["case"]) == key and r["status"] == "complete"),
                       key=lambda r: -r["dr"])
 
-    def order_of(key):
-        done = complete(key)
+    def order_of(key, whole_crest=False):
+        done = [r for r in complete(key) if not whole_crest or _whole(r["crest_cells"])]
         return observed_order([r["dr"] for r in done], [r["error_percent"] for r in done])
 
     method = {True: order_of(("convergence", "solitary_exact")),
@@ -79,9 +87,12 @@ def _orders(rows):
         order, order_error = order_of(key)
         p, p_error = method[bool(done and done[0]["shifting"])]
         limit, limit_error = richardson([r["dr"] for r in done], [r["height_ratio"] for r in done], p, p_error)
+        whole, whole_error = order_of(key, whole_crest=True)
         out.append({"sweep": key[0], "case": key[1], "points": len(done),
                     "monotone": all(b < a for a, b in zip(errors, errors[1:])),
-                    "order": order, "order_error": order_error, "richardson_order": p,
+                    "order": order, "order_error": order_error,
+                    "whole_crest_points": sum(_whole(r["crest_cells"]) for r in done),
+                    "order_whole_crest": whole, "order_whole_crest_error": whole_error, "richardson_order": p,
                     "height_ratio_limit": limit, "height_ratio_limit_error": limit_error})
     return out
 
