@@ -38,8 +38,8 @@ def reference_wave(scene):
 
 def reference_crest_height(scene):
     """The crest height `isph.surface.crest` would fit to the reference wave itself, on stations
-    dr apart: a for (25), whose form the fit has; 0.993 a for the third-order wave at a/d = 0.3,
-    which is not a sech² (the crest-height error compares like with like: the convergence page)."""
+    dr apart: a for (25), whose form the fit has; less than a for the third-order wave, which is
+    not a sech² (the crest-height error compares like with like: the convergence page)."""
     a, d, x0, _ = _wave(scene)
     dr = scene.numerics.dr
     k0 = np.sqrt(3.0 * a / (4.0 * d**3))
