@@ -7,6 +7,7 @@ chapters:
   - file: experiment
   - file: flow
   - file: sensitivity
+  - file: convergence
   - file: cost
   - file: stability
   - file: reproduce

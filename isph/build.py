@@ -3,7 +3,7 @@ the typed state each stage shares, and the list of stages the scene's physics ne
 
 import numpy as np
 
-from isph import porous, stepper, walls
+from isph import porous, shifting, stepper, walls
 from isph.health import Health, health_check
 from isph.kernels import KERNELS
 from isph.neighbours import Grid, NeighbourList
@@ -34,6 +34,7 @@ def stages_for(scene):
         (porous.averaged_interface_pressure, has_porous and interface == "averaged"),
         (stepper.corrector, not corrected),
         (stepper.corrected_corrector, corrected),
+        (shifting.shifting, numerics.shifting),
         (walls.wall_contact, numerics.wall_contact),
         (health_check, True),
     ]
@@ -70,7 +71,8 @@ def build(scene):
         surface=np.zeros(P.n, bool), rest_density=np.full(P.n, scene.water.density),
         expansion=np.zeros(P.n), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
         wet=np.ones(P.n, bool), walls=walls.WallContact(walls.solid_boxes(scene)) if numerics.wall_contact else None,
-        porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None)
+        porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None,
+        shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None)
     if state.porous and state.porous.pores:  # the walls' rest density for good, the fluid's at t = 0
         state.porous.pores.rest_density(n_rows, P.x, P.y, scene.water.density, state.rest_density)
         P.rho[:] = state.rest_density

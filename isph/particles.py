@@ -15,7 +15,7 @@ from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from isph.kernels import kernel_value
-from isph.theory import solitary_elevation
+from isph.theory import SOLITARY_THEORIES, grimshaw_velocity
 
 FLUID, WALL, DUMMY = 0, 1, 2
 KIND_NAMES = {FLUID: "fluid", WALL: "wall", DUMMY: "dummy"}
@@ -68,10 +68,11 @@ def _solid_layers(scene, X, Y):
 
 
 def _wave_elevation(scene, X):
-    """η of the initial condition: (25) for a solitary wave, else 0."""
+    """η of the initial condition: the solitary wave of ``initial.theory``, else 0."""
     s = scene
     if s.initial.kind == "solitary":
-        return solitary_elevation(X, 0.0, s.initial.amplitude, s.wave_depth, s.initial.crest_x, s.water.gravity)
+        elevation, _ = SOLITARY_THEORIES[s.initial.theory]
+        return elevation(X, 0.0, s.initial.amplitude, s.wave_depth, s.initial.crest_x, s.water.gravity)
     return np.zeros_like(X)
 
 
@@ -116,14 +117,17 @@ def _pore_water(scene):
     return np.concatenate(xs) if xs else np.zeros(0), np.concatenate(ys) if ys else np.zeros(0)
 
 
-def _initial_velocity(scene, eta):
-    """(26) u = η √(g/d), or the Boussinesq-consistent u = c η/(d + η); zero in porous blocks."""
+def _initial_velocity(scene, X, Y, eta):
+    """(u, v) of the wave: (26) u = η √(g/d) or the Boussinesq-consistent u = c η/(d + η), v = 0,
+    for the paper's wave; the third-order wave's own (u, v) (`isph.theory.grimshaw_velocity`)."""
     g, d, a = scene.water.gravity, scene.wave_depth, scene.initial.amplitude
     if scene.initial.kind != "solitary":
-        return np.zeros_like(eta)
+        return np.zeros_like(eta), np.zeros_like(eta)
+    if scene.initial.theory == "grimshaw":
+        return grimshaw_velocity(X, Y - (scene.water.level - d), 0.0, a, d, scene.initial.crest_x, g)
     if scene.initial.velocity == "paper":
-        return eta * np.sqrt(g / d)
-    return np.sqrt(g * (d + a)) * eta / (d + eta)
+        return eta * np.sqrt(g / d), np.zeros_like(eta)
+    return np.sqrt(g * (d + a)) * eta / (d + eta), np.zeros_like(eta)
 
 
 def lattice_mass(rho0, dr, h, kernel):
@@ -147,14 +151,17 @@ def build_particles(scene, h, kernel):
     in_porous = np.zeros_like(water)
     for b in scene.porous:
         in_porous |= b.contains(X, Y)
-    u0 = np.where(under_wave & ~in_porous, _initial_velocity(scene, eta), 0.0)
+    moving = under_wave & ~in_porous  # the wave's velocity; zero in porous blocks
+    u0, v0 = (np.where(moving, c, 0.0) for c in _initial_velocity(scene, X, Y, eta))
     x_pores, y_pores = _pore_water(scene)
     boundary = [((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
     x = np.concatenate([X[water], x_pores] + [X[mask] for mask, _ in boundary])
     y = np.concatenate([Y[water], y_pores] + [Y[mask] for mask, _ in boundary])
     kind = np.concatenate([np.full(np.count_nonzero(water) + x_pores.size, FLUID, np.int8)]
                           + [np.full(np.count_nonzero(mask), k, np.int8) for mask, k in boundary])
-    u = np.concatenate([u0[water], np.zeros(x_pores.size + np.count_nonzero(kind != FLUID))])
+    still = np.zeros(x_pores.size + np.count_nonzero(kind != FLUID))
+    u = np.concatenate([u0[water], still])
+    v = np.concatenate([v0[water], still])
     parent = np.full(x.size, -1, np.int64)
     walls = np.flatnonzero(kind == WALL)
     dummies = np.flatnonzero(kind == DUMMY)
@@ -165,5 +172,5 @@ def build_particles(scene, h, kernel):
     rho0, g = scene.water.density, scene.water.gravity
     m = np.full(x.size, lattice_mass(rho0, scene.numerics.dr, h, kernel))
     p = np.where(kind == FLUID, rho0 * g * np.maximum(scene.water.level - y, 0.0), 0.0)
-    return Particles(x=x, y=y, u=u, v=np.zeros_like(x), p=p, rho=np.full_like(x, rho0), m=m,
+    return Particles(x=x, y=y, u=u, v=v, p=p, rho=np.full_like(x, rho0), m=m,
                      kind=kind, parent=parent)

@@ -17,6 +17,11 @@ PORES = NO_INTERFACE[:NO_INTERFACE.index("neighbours_predicted") + 1] + ["pore_d
     + NO_INTERFACE[NO_INTERFACE.index("neighbours_predicted") + 1:]
 STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("solitary_rigid", ()): RIGID,
+    ("solitary_exact", ()): RIGID,
+    ("solitary_rigid", ("numerics.shifting=true",)):
+        RIGID[:RIGID.index("corrected_corrector") + 1] + ["shifting"] + RIGID[RIGID.index("wall_contact"):],
+    ("solitary_porous", ("numerics.shifting=true",)):
+        POROUS[:POROUS.index("corrected_corrector") + 1] + ["shifting"] + POROUS[POROUS.index("wall_contact"):],
     ("still_tank", ()): RIGID,
     ("solitary_porous", ()): POROUS,
     ("dam_break_porous", ()): POROUS,
@@ -46,6 +51,6 @@ def test_stage_names_in_order(scenes, scene, sets):
 
 def test_a_rigid_scene_has_no_porous_state_and_a_switched_off_stage_no_counter(scenes):
     state, _ = build(load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", "numerics.wall_contact=false"]))
-    assert state.porous is None and state.walls is None
+    assert state.porous is None and state.walls is None and state.shifting is None
     state, _ = build(load_scene(scenes / "solitary_porous.toml", ["numerics.dr=0.02"]))
     assert len(state.porous.friction) == 1 and state.walls.held == 0
