@@ -7,7 +7,7 @@ import numpy as np
 import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
-from isph.porous import block_permeability, pore_fraction
+from isph.porous import block_permeability, particle_volume
 from isph.scene import Scene
 from isph.surface import fit_crest, surface_height
 from isph.theory import SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height
@@ -57,7 +57,7 @@ def profile(ds, t, spacing=None):
     x, y = snap["x"].values[fluid], snap["y"].values[fluid]
     stations = np.arange(dr, sc.tank.length - dr / 2, spacing or dr)
     eta = surface_height(x, y, stations, dr, numerics.h, KERNELS[numerics.kernel],
-                         dr * dr / pore_fraction(sc.porous, x, y)) - sc.water.level
+                         particle_volume(sc.porous, x, y, dr)) - sc.water.level
     return stations, eta, float(snap["time"])
 
 

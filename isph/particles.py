@@ -76,9 +76,10 @@ def _wave_elevation(scene, X):
     return np.zeros_like(X)
 
 
-def _wet(scene, X, Y):
-    """Points under the water: below the still level (and the wave) or in a water block."""
-    water = Y < scene.water.level + _wave_elevation(scene, X)
+def _wet(scene, X, Y, eta):
+    """Points under the water: below the still level and the wave's elevation ``eta`` at X, or in
+    a water block."""
+    water = Y < scene.water.level + eta
     for b in scene.water_blocks:
         water |= b.contains(X, Y)
     return water
@@ -92,7 +93,7 @@ def _water(scene, X, Y, layers):
             inside &= ~b.contains(X, Y)
     eta = _wave_elevation(s, X)
     under_wave = Y < s.water.level + eta
-    return _wet(s, X, Y) & inside, under_wave, eta
+    return _wet(s, X, Y, eta) & inside, under_wave, eta
 
 
 def _pore_water(scene):
@@ -109,7 +110,7 @@ def _pore_water(scene):
         sy = dr * dr / (b.porosity * sx)
         X, Y = np.meshgrid(b.x0 + (np.arange(columns) + 0.5) * sx,
                            b.y0 + (np.arange(int((b.y1 - b.y0) / sy)) + 0.5) * sy, indexing="ij")
-        keep = _wet(scene, X, Y)
+        keep = _wet(scene, X, Y, _wave_elevation(scene, X))
         for solid in scene.solids:
             keep &= ~solid.contains(X, Y)
         xs.append(X[keep])

@@ -115,14 +115,14 @@ def window_average(x, p, half_width):
     return out
 
 
-def pore_fraction(blocks, x, y):
-    """At each point, the fraction of the medium the water fills: n inside a block whose pores
-    hold the water, 1 elsewhere. A particle there stands for dr²/n of the medium."""
+def particle_volume(blocks, x, y, dr):
+    """The share of the medium a particle at each point stands for: dr², or dr²/n inside a block
+    whose pores hold the water (n of the medium is water there)."""
     fraction = np.ones(np.shape(x))
     for b in blocks:
         if b.volume == "pores":
             fraction[b.contains(x, y)] = b.porosity
-    return fraction
+    return dr * dr / fraction
 
 
 def kernel_stencil(h, kernel, per_h=8):

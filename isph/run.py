@@ -12,7 +12,7 @@ import numpy as np
 from isph import checkpoint
 from isph.build import build
 from isph.output import Writer
-from isph.porous import pore_fraction
+from isph.porous import particle_volume
 from isph.health import Unstable
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
@@ -60,7 +60,7 @@ def _sample(writer, state):
     sc, P, nf = state.scene, state.particles, state.n_fluid
     x, y = P.x[:nf], P.y[:nf]
     dr, level = sc.numerics.dr, sc.water.level
-    volume = dr * dr / pore_fraction(sc.porous, x, y)
+    volume = particle_volume(sc.porous, x, y, dr)
     height, position = (crest(x, y, dr, state.h, state.kernel, level, sc.wave_depth, volume) if sc.output.crest
                         else (np.nan, np.nan))
     gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel, volume) - level

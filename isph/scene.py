@@ -16,6 +16,7 @@ from isph.theory import GRIMSHAW_LIMIT, grimshaw_velocity
 
 FRICTION_LAWS = {"paper": ("grain_diameter", "permeability", "forchheimer"),  # the keys each law reads
                  "engelund": ("grain_diameter", "alpha", "beta")}
+FRICTION_KEYS = tuple(dict.fromkeys(k for keys in FRICTION_LAWS.values() for k in keys))  # every law's keys
 SOLITARY_LIMIT = 0.78  # highest a/d of a solitary wave (Longuet-Higgins & Fenton 1974: 0.83; 0.78 breaking)
 
 
@@ -339,7 +340,7 @@ def _check_porous(s, k, b):
     """A porous block: its law's coefficients, and water in it from the start unless its pores
     hold the water (an emergent block fills and drains: volume = 'pores')."""
     key = f"porous[{k}]"
-    for name in ("grain_diameter", "permeability", "forchheimer", "alpha", "beta"):
+    for name in FRICTION_KEYS:
         if getattr(b, name) and name not in b.law_keys:
             raise SceneError(f"{key}.{name} = {getattr(b, name)} is not used by law {b.law!r}: it reads "
                              + ", ".join(b.law_keys))

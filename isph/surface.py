@@ -2,7 +2,7 @@
 
 At a station x the water surface is where the kernel-smoothed fluid volume fraction
 c(y) = Σ_j V_j W(|(x, y) − r_j|, h), V_j = dr² (dr²/n in a block whose pores hold the water,
-`isph.porous.pore_fraction`), first falls through 1/2 going up from inside the
+`isph.porous.particle_volume`), first falls through 1/2 going up from inside the
 water (for particles filling cells of side dr up to a flat surface this is exactly the top of the
 cells; drops above the water are not counted). η = y − level.
 """

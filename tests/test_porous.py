@@ -42,8 +42,7 @@ def test_pores_hold_their_share_of_the_water(scenes):
     fluid = P.kind == FLUID
     inside = dam.contains(P.x[fluid], P.y[fluid])
     pore_water = dam.porosity * (dam.x1 - dam.x0) * sc.water.level
-    row = dam.porosity * (dam.x1 - dam.x0) * (dr * dr / (dam.porosity * (dam.x1 - dam.x0) / round(
-        (dam.x1 - dam.x0) * np.sqrt(dam.porosity) / dr)))
+    row = round((dam.x1 - dam.x0) * np.sqrt(dam.porosity) / dr) * dr * dr  # a row of particles, dr² of water each
     assert abs(np.count_nonzero(inside) * dr * dr - pore_water) <= row
     outside = fluid & ~dam.contains(P.x, P.y)
     assert np.count_nonzero(outside) * dr * dr == pytest.approx(
