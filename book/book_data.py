@@ -51,7 +51,8 @@ HEADERS = {  # column: header with its units
     "whole_crest_points": "spacings with a/dr whole", "order_whole_crest": "p over those",
     "order_whole_crest_error": "± p over those", "monotone": "falls at every refinement", "order": "observed order p",
     "order_error": "± p (standard error)", "height_ratio_limit": "H/H_ref as dr → 0 (Richardson)",
-    "height_ratio_limit_error": "± (from ± p)", "richardson_order": "p of the extrapolation (the exact case's)",
+    "height_ratio_limit_error": "± (from ± p)", "courant": "C", "front_rms": "front RMS of Z = x/a",
+    "keeps_bar": "keeps its bar", "richardson_order": "p of the extrapolation (the exact case's)",
 }
 
 

@@ -11,6 +11,7 @@ cases:                       # run name: scene file
   dam_break_obstacle: data/scenes/dam_break_obstacle.toml
   porous_dam_break: data/scenes/porous_dam_break.toml   # Liu et al. (1999): against an experiment
   porous_filling: data/scenes/porous_filling.toml       # water into a dry porous box
+  dam_break: data/scenes/dam_break.toml                 # the speed peer's dam break, against Martin & Moyce (1952)
 
 overrides: []                # --set values given to every run
 
@@ -70,6 +71,14 @@ sweeps:
     key: numerics.courant
     values: [0.05, 0.1, 0.2, 0.4, 0.7, 1.0]
     overrides: ["numerics.dr=0.02", "numerics.dt=0", "numerics.dt_max=0.05"]
+  courant_dam_break:         # C on the violent flow: the front against the measured one (cost page)
+    cases: [dam_break]
+    key: numerics.courant
+    values: [0.1, 0.2, 0.4, 0.7, 1.0]
+  dr_dam_break:
+    cases: [dam_break]
+    key: numerics.dr
+    values: [0.04, 0.02, 0.01]
   porosity:
     cases: [solitary_porous]
     key: porous.porosity

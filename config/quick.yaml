@@ -14,6 +14,7 @@ cases:
   porous_filling:
     scene: data/scenes/porous_filling.toml
     overrides: ["numerics.dr=0.005"]
+  dam_break: data/scenes/dam_break.toml
 
 overrides: ["numerics.dr=0.02"]  # the paper's Δt = 0.001 s, as the validation page's bars assume
 
@@ -66,8 +67,16 @@ sweeps:
   courant:
     cases: [solitary_rigid]
     key: numerics.courant
-    values: [1.0]
+    values: [0.1, 0.4, 1.0]
     overrides: ["numerics.dt=0", "numerics.dt_max=0.05"]
+  courant_dam_break:
+    cases: [dam_break]
+    key: numerics.courant
+    values: [0.1, 0.7]
+  dr_dam_break:
+    cases: [dam_break]
+    key: numerics.dr
+    values: [0.04, 0.02]
   ppe_source:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.density_weight

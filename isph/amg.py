@@ -13,19 +13,20 @@ after) and corrects with the stored coarse levels.
 The measurements behind θ, the rebuild rule and the single smoothing sweep are in the README
 (Speed).
 
-The whole solve (CG and its V-cycles) is compiled, over the levels' CSR arrays held in typed
-lists; the lists are rebuilt from the plain arrays after unpickling (checkpoints). CG and the
-V-cycle are serial functions that call the parallel kernels, which is faster than one parallel
-function looping over a run-time number of sweeps. The same CG with a single level is the
-Jacobi-preconditioned CG (`pcg_jacobi`).
+The whole solve (CG and its V-cycles) is compiled, over the levels' CSR arrays held in tuples,
+one entry a level: Numba indexes a tuple of one type at run time, and caches the functions
+on disk for each number of levels, whereas typed lists compile their own methods in every
+process (about 1 s at the start of each run: README, Speed). CG and the V-cycle are serial
+functions that call the parallel kernels, which is faster than one parallel function looping
+over a run-time number of sweeps. The same CG with a single level is the Jacobi-preconditioned
+CG (`pcg_jacobi`).
 """
+
+import time
 
 import numpy as np
 import pyamg
 import scipy.sparse as sp
-from numba import typeof
-from numba.typed import List
-
 from isph.jit import jit, pjit, prange
 from isph.sparse import csr_add_product, csr_matvec
 
@@ -47,7 +48,7 @@ def _jacobi_sweep(indptr, indices, data, weight_over_diag, b, x, r):
 
 @jit
 def _vcycle(A, P, R, weights, coarse_inverse, b, x, r):
-    """x[0] = V-cycle applied to b[0]; A, P, R are lists of (indptr, indices, data) per level,
+    """x[0] = V-cycle applied to b[0]; A, P, R are tuples of (indptr, indices, data) per level,
     one Jacobi sweep before and one after each coarse correction. The coarsest level is solved
     with its inverse, or, when none is given (an empty array), by x = weights ∘ b: with a single
     level and weights 1/diag(A), Jacobi preconditioning."""
@@ -136,15 +137,12 @@ def _csr(M):
 
 def pcg_jacobi(A, b, x, rtol, max_iterations):
     """CG with a Jacobi preconditioner on the CSR matrix A (int32 indices), warm-started from x
-    (updated in place): the compiled CG with a one-level hierarchy. Returns (iterations,
-    relative residual ‖b − Ax‖/‖b‖)."""
-    ops, weights, vectors = List(), List(), [List() for _ in range(3)]
-    ops.append((A.indptr, A.indices, A.data))
-    weights.append(1.0 / _diagonal(A.indptr, A.indices, A.data))
-    for v in vectors:
-        v.append(np.zeros(b.size))
-    none = List.empty_list(typeof(ops[0]))
-    it, res = _pcg(ops, none, none, weights, np.empty((0, 0)), *vectors, b, x, rtol, max_iterations)
+    (updated in place): the compiled CG with a one-level hierarchy (its P and R, never used, are
+    A itself, to give the tuples their type). Returns (iterations, relative residual ‖b − Ax‖/‖b‖)."""
+    ops = ((A.indptr, A.indices, A.data),)
+    weights = (1.0 / _diagonal(A.indptr, A.indices, A.data),)
+    vectors = [(np.zeros(b.size),) for _ in range(3)]
+    it, res = _pcg(ops, ops, ops, weights, np.empty((0, 0)), *vectors, b, x, rtol, max_iterations)
     return int(it), float(res)
 
 
@@ -158,14 +156,11 @@ class AMGSolver:
         self.iterations_after_build = 0
         self.extra_iterations = 0  # iterations above iterations_after_build, summed since the build
         self.builds = 0
+        self.build_seconds = 0.0  # wall time of all the builds
         self._compiled = None
 
-    def __getstate__(self):
-        state = self.__dict__.copy()
-        state["_compiled"] = None  # typed lists do not pickle; rebuilt on the next solve
-        return state
-
     def _build(self, A):
+        start = time.perf_counter()
         # pyamg starts its spectral-radius estimates from random vectors: seed them, so that two
         # runs of a scene give identical bits, and leave the caller's random state as it was
         saved = np.random.get_state()
@@ -187,22 +182,16 @@ class AMGSolver:
         self.coarse_inverse = np.linalg.inv(last.toarray())
         self._compiled = None
         self.builds += 1
+        self.build_seconds += time.perf_counter() - start
 
-    def _lists(self):
-        """Typed lists of the levels' arrays and work vectors for the compiled solve."""
+    def _tuples(self):
+        """The coarse levels' arrays and the work vectors of every level, as tuples for the
+        compiled solve; the finest level's matrix and weights are the solve's own."""
         if self._compiled is None:
-            A, P, R, weights, b, x, r = (List() for _ in range(7))
-            for lv in self.levels:
-                A.append(lv["A"])
-                weights.append(lv["weights"])
-                for vectors in (b, x, r):
-                    vectors.append(np.zeros(lv["A"][0].size - 1))
-                if lv["P"] is not None:
-                    P.append(lv["P"])
-                    R.append(lv["R"])
-            if not len(P):  # one level (at most max_coarse rows): an empty typed list needs its type
-                P, R = (List.empty_list(typeof(A[0])) for _ in range(2))
-            self._compiled = (A, P, R, weights, b, x, r)
+            levels, stand_in = self.levels, (self.levels[0]["A"],)  # with one level, P and R are never used
+            self._compiled = (tuple(lv["A"] for lv in levels[1:]), tuple(lv["P"] for lv in levels[:-1]) or stand_in,
+                              tuple(lv["R"] for lv in levels[:-1]) or stand_in, tuple(lv["weights"] for lv in levels[1:]),
+                              *(tuple(np.zeros(lv["A"][0].size - 1) for lv in levels) for _ in range(3)))
         return self._compiled
 
     def solve(self, A, b, x, rtol, max_iterations):
@@ -211,9 +200,9 @@ class AMGSolver:
         fresh = self.levels is None or self.levels[0]["A"][0].size != A.shape[0] + 1
         if fresh:
             self._build(A)
-        ops, P, R, weights, bs, xs, rs = self._lists()
-        ops[0] = (A.indptr, A.indices, A.data)
-        weights[0] = self.levels[0]["omega"] / _diagonal(A.indptr, A.indices, A.data)
+        coarse, P, R, coarse_weights, bs, xs, rs = self._tuples()
+        ops = ((A.indptr, A.indices, A.data), *coarse)
+        weights = (self.levels[0]["omega"] / _diagonal(A.indptr, A.indices, A.data), *coarse_weights)
         it, res = _pcg(ops, P, R, weights, self.coarse_inverse, bs, xs, rs, b, x, rtol, max_iterations)
         if fresh:
             self.iterations_after_build, self.extra_iterations = it, 0

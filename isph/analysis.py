@@ -151,6 +151,31 @@ def against_measured_surface(ds, measured):
     return out
 
 
+def read_measured_front(path):
+    """A measured surge front (Martin & Moyce 1952): (T, Z) from a CSV of T = t√(2g/a), Z = z/a,
+    comment lines starting with #."""
+    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=1)
+    data = data[~np.isnan(data).any(axis=1)]
+    return data[:, 0], data[:, 1]
+
+
+def against_measured_front(ds, measured):
+    """The surge front of a dam break against the measured one, in the measurement's variables:
+    a is the width of the scene's first water block (the column), Z = front_x/a at each measured
+    T = t√(2g/a) the run reached, where the measured front is still inside the tank; the RMS and
+    the largest difference of Z."""
+    sc = ds.attrs["scene"]
+    column = sc.water_blocks[0]
+    a = column.x1 - column.x0
+    t_measured, z_measured = measured
+    t = ds["sample_time"].values * np.sqrt(2 * sc.water.gravity / a)
+    reached = (t_measured <= t[-1]) & (z_measured * a < sc.tank.length)
+    z = np.interp(t_measured[reached], t, ds["front_x"].values / a)
+    gap = z - z_measured[reached]
+    return {"column_width": a, "T": t_measured[reached].tolist(), "measured": z_measured[reached].tolist(),
+            "simulated": z.tolist(), "rms": float(np.sqrt(np.mean(gap ** 2))), "largest": float(np.max(np.abs(gap)))}
+
+
 def crest_history(ds, window=VALIDATION_WINDOW):
     """Sample times, crest heights and positions inside ``window``."""
     t = ds["sample_time"].values

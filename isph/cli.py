@@ -125,8 +125,9 @@ def main(argv=None):
     info.add_argument("files", nargs="+")
     info.set_defaults(func=cmd_info)
     bench = sub.add_parser("bench", help="particle-steps per second and time per stage")
-    bench.add_argument("--scene", default=str(Path(__file__).parent.parent / "data/scenes/solitary_rigid.toml"))
-    bench.add_argument("--dr", type=float, nargs="+", default=[0.02, 0.01, 0.005])
+    bench.add_argument("--scene", default=str(Path(__file__).parent.parent / "data/scenes/solitary_rigid.toml"),
+                       help="scene file (TOML; default: the rigid validation case)")
+    bench.add_argument("--dr", type=float, nargs="+", help="particle spacings (default: the scene's own)")
     bench.add_argument("--steps", type=int, default=None, help="steps to time (default: the whole run to t_end)")
     bench.add_argument("--solver", nargs="+", default=["amg"], choices=["amg", "cg", "direct"])
     bench.add_argument("--json", help="also write the figures to this JSON file")

@@ -47,6 +47,7 @@ SAMPLE_SERIES = {
                      "water), with the free-surface particles, whose kernel sums are truncated, at "
                      "their rest density (per metre of width)"),
     "max_speed": ("m s-1", "largest fluid speed"),
+    "front_x": ("m", "surge front: the largest x of a fluid particle"),
 }
 
 

@@ -77,7 +77,8 @@ class SolveReport:
     iterations: int
     residual: float
     assemble_seconds: float
-    solve_seconds: float
+    setup_seconds: float  # building the AMG hierarchy, when this solve rebuilt it
+    solve_seconds: float  # the rest of the solve
 
 
 class PressureSolver:
@@ -100,6 +101,7 @@ class PressureSolver:
         indptr, indices, data, b = assemble(rows, m, rho, rest, expansion, rho0, dt, surface, pairs.ptr, pairs.nbr,
                                             pairs.f, pairs.gx, pairs.gy, us, vs, alpha)
         t1 = time.perf_counter()
+        built = self.amg.build_seconds if self.amg else 0.0
         x = p[:rows]  # a view: the solvers update p in place
         x -= p_surface
         x[surface[:rows]] = 0.0
@@ -113,5 +115,6 @@ class PressureSolver:
             iterations = 1
             residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
         x += p_surface
-        self.report = SolveReport(int(iterations), float(residual), t1 - t0, time.perf_counter() - t1)
+        setup = (self.amg.build_seconds if self.amg else 0.0) - built
+        self.report = SolveReport(int(iterations), float(residual), t1 - t0, setup, time.perf_counter() - t1 - setup)
         return self.report

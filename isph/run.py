@@ -68,7 +68,7 @@ def _sample(writer, state):
     rest = state.rest_density[:nf]  # the water's volume m/ρ0 of a particle is n̄ of its m/ρ (isph.porous)
     water = float(np.sum(P.m[:nf] * (rest / sc.water.density) / np.where(state.surface[:nf], rest, P.rho[:nf])))
     writer.sample(gauges, sample_time=state.t, crest_height=height, crest_x=position,
-                  fluid_volume=fluid, water_volume=water, max_speed=speed_max(state))
+                  fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()))
 
 
 def _start(scene, path):

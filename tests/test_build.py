@@ -23,6 +23,7 @@ STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("solitary_porous", ("numerics.shifting=true",)):
         POROUS[:POROUS.index("corrected_corrector") + 1] + ["shifting"] + POROUS[POROUS.index("wall_contact"):],
     ("still_tank", ()): RIGID,
+    ("dam_break", ()): RIGID,
     ("solitary_porous", ()): POROUS,
     ("dam_break_porous", ()): POROUS,
     ("dam_break_obstacle", ()): POROUS,

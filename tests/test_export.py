@@ -73,11 +73,15 @@ def test_export_copies_no_data_and_is_fast(tmp_path):
     assert (tmp_path / "rigid.xdmf").stat().st_size < RIGID.stat().st_size / 5
 
 
-def test_particle_fields_are_chunked_one_output_time_a_chunk():
-    """What lets the sidecar read one time as one chunk (isph/output.py)."""
+def test_particle_fields_are_chunked_one_output_time_a_chunk(tmp_path):
+    """What lets the sidecar read one time as one chunk (isph/output.py): a short coarse run."""
     from isph.output import FIELDS
+    from isph.run import simulate
+    from isph.scene import load_scene
 
-    path = RIGID if RIGID.is_file() else ROOT / "out" / "v_porous.nc"
+    path = tmp_path / "rigid.nc"
+    simulate(load_scene(ROOT / "data" / "scenes" / "solitary_rigid.toml",
+                        ["numerics.dr=0.04", "numerics.t_end=0.004", "output.times=[0.002, 0.004]"]), path)
     with netCDF4.Dataset(path) as ds:
         for name in FIELDS:
             assert ds[name].dimensions == ("trajectory", "time")

@@ -296,3 +296,46 @@ def test_shifting_keeps_the_hydrostatic_tank():
     last = ds.isel(time=-1)
     fluid = ds["kind"].values == 0
     assert np.hypot(last["u"].values[fluid], last["v"].values[fluid]).max() <= 0.005
+
+
+def test_cost_page_time_step():
+    """The cost page's time-step table: each run's bar recomputed from its summary (complete, and
+    no worse than at C = 0.1 by the resolution: a dam break's front by one spacing dr/a, a wave's
+    height error by a tenth of one, 0.1 dr/a), both cases run at C = 0.1, and the dam-break
+    scene's C one that keeps its bar."""
+    rows = table("courant")
+    assert {r["case"] for r in rows} == {"solitary_rigid", "dam_break"}
+    paper = {r["case"]: summary(r["run"]) for r in rows if float(r["courant"]) == 0.1}
+    assert set(paper) == {"solitary_rigid", "dam_break"}
+    for r in rows:
+        s = summary(r["run"])
+        numerics = s["scene"]["numerics"]
+        assert float(r["courant"]) == numerics["courant"]
+        if r["case"] == "dam_break":
+            front = s["measured_front"]
+            bar = paper["dam_break"]["measured_front"]["rms"] + numerics["dr"] / front["column_width"]
+            keeps = s["status"] == "complete" and front["rms"] <= bar
+        else:
+            bar = (paper["solitary_rigid"]["rigid"]["crest_height_mre_percent"]
+                   + 10 * numerics["dr"] / s["scene"]["initial"]["amplitude"])
+            keeps = s["status"] == "complete" and s["rigid"]["crest_height_mre_percent"] <= bar
+        assert (r["keeps_bar"] == "True") == keeps, r["run"]
+    kept = [float(r["courant"]) for r in rows if r["case"] == "dam_break" and r["keeps_bar"] == "True"]
+    assert kept and summary("dam_break")["scene"]["numerics"]["courant"] <= max(kept)
+
+
+def test_dam_break_front():
+    """The dam break's front against Martin & Moyce (1952): compared at the measured times it
+    reached with the measured front still in the tank, each simulated Z = x/a between the column's
+    width (Z = 1) and the far wall, advancing, with the water volume within 1 % of its start."""
+    for row in table("dam_break_dr"):
+        s = summary(row["run"])
+        if s["status"] != "complete":
+            continue
+        front, sc = s["measured_front"], s["scene"]
+        a = front["column_width"]
+        assert front["T"] and all(z * a < sc["tank"]["length"] for z in front["measured"])
+        z = np.array(front["simulated"])
+        assert np.all(z >= 1.0) and np.all(z * a <= sc["tank"]["length"]) and np.all(np.diff(z) > 0)
+        assert np.isclose(front["rms"], np.sqrt(np.mean((z - front["measured"]) ** 2)))
+        assert abs(s["water_volume_change_percent"]) < 1.0

@@ -1,5 +1,7 @@
 """The free surface measured from particles, and the crest fitted to it."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -48,3 +50,25 @@ def test_a_heap_on_the_crest_moves_the_fit_little():
     heaped, _ = crest(x, y, DR, H, KERNELS["cubic"], D, D)
     assert np.nanmax(surface_height(x, y, near, DR, H, KERNELS["cubic"])) - peak > 0.5 * DR
     assert abs(heaped - base) < 0.1 * DR
+
+
+def test_front_against_the_measured_front():
+    """A front that follows the measurement shifted by 0.1 a has an RMS and a largest difference of
+    exactly 0.1 in Z; measured points after the run's end or beyond the far wall are left out."""
+    import xarray as xr
+
+    from isph.analysis import against_measured_front, read_measured_front
+    from isph.scene import load_scene
+
+    root = Path(__file__).resolve().parent.parent
+    scene = load_scene(root / "data" / "scenes" / "dam_break.toml", [])
+    T, Z = read_measured_front(root / "data" / "reference" / "martin_moyce1952_surge_front.csv")
+    a = scene.water_blocks[0].x1 - scene.water_blocks[0].x0
+    scale = np.sqrt(2 * scene.water.gravity / a)  # T = t scale
+    t = np.union1d(np.linspace(0.0, 0.7, 71), T[T < 0.7 * scale] / scale)  # samples at the measured times too
+    front = a * (np.interp(t * scale, T, Z) + 0.1)
+    ds = xr.Dataset({"sample_time": ("sample", t), "front_x": ("sample", front)}, attrs={"scene": scene})
+    out = against_measured_front(ds, (T, Z))
+    reached = (T <= 0.7 * scale) & (Z * a < scene.tank.length)
+    assert out["T"] == T[reached].tolist() and len(out["T"]) == 4
+    assert out["rms"] == pytest.approx(0.1, abs=1e-9) and out["largest"] == pytest.approx(0.1, abs=1e-9)

@@ -38,9 +38,11 @@ rule summary:
     input:
         run="results/runs/{run}.nc",
         rigid=lambda w: "results/runs/solitary_rigid.nc" if w.run == "solitary_porous" else [],
-        measured=lambda w: MEASURED.get(SCENES[w.run].name, []),
+        measured=lambda w: MEASURED.get(SCENES[w.run].name, (None, []))[1],
     output:
         "results/summaries/{run}.json",
+    params:
+        measurement=lambda w: MEASURED.get(SCENES[w.run].name, (None, None))[0],
     benchmark:
         "results/benchmarks/summary/{run}.tsv"
     script:

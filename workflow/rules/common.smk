@@ -45,7 +45,8 @@ def _same_as(scenes):
 
 
 SAME_AS = _same_as(SCENES)
-MEASURED = {"porous_dam_break": "data/reference/liu1999_free_surface.csv"}  # scene: its measured free surface
+MEASURED = {"porous_dam_break": ("measured_surface", "data/reference/liu1999_free_surface.csv"),  # scene: the kind
+            "dam_break": ("measured_front", "data/reference/martin_moyce1952_surge_front.csv")}  # and file of its measurement
 SIMULATED = [name for name in RUNS if name not in SAME_AS]
 
 
@@ -70,5 +71,6 @@ def sweep_runs(*sweeps):
 # the sweep tables (results/tables/<table>.csv) and the runs in each
 TABLES = {"interface": [c for c in ["solitary_porous"] if c in RUNS] + sweep_runs("interface_width", "interface_model"),
           "dr": sweep_runs("dr"), "tolerance": sweep_runs("tolerance"),
+          "courant": sweep_runs("courant", "courant_dam_break"), "dam_break_dr": sweep_runs("dr_dam_break"),
           "convergence": sweep_runs("convergence", "convergence_no_shifting", "dr", "dr_shifting")}
 TABLE_FILES = expand("results/tables/{table}.csv", table=[*TABLES, "orders"])  # orders: from the convergence table

@@ -2,7 +2,7 @@
 # animation of each case, rendered from a view run (the case again, with a field output every
 # FRAME_INTERVAL s: the cases' own files keep a few output times each).
 FRAME_INTERVAL = 0.02  # s: 50 frames to a second of flow, shown at 15 frames a second
-VIEW_FIELD = {"dam_break_porous": "speed", "dam_break_obstacle": "speed", "porous_dam_break": "speed",
+VIEW_FIELD = {"dam_break": "speed", "dam_break_porous": "speed", "dam_break_obstacle": "speed", "porous_dam_break": "speed",
               "porous_filling": "speed"}  # the rest are coloured by the pressure deviation
 CASES = list(config["cases"])
 

@@ -2,12 +2,17 @@
 
 import json
 
-from isph.analysis import (against_measured_surface, inside_solids, open_result, porous_validation,
-                           read_measured_surface, rigid_validation, submerged_surface, water_level,
-                           water_volume_change)
+from isph.analysis import (against_measured_front, against_measured_surface, inside_solids, open_result,
+                           porous_validation, read_measured_front, read_measured_surface, rigid_validation,
+                           submerged_surface, water_level, water_volume_change)
+
+COMPARISONS = {"measured_surface": (read_measured_surface, against_measured_surface),  # kind of measurement:
+               "measured_front": (read_measured_front, against_measured_front)}  # its reader and comparison
 
 
-def summarise(path, rigid_path=None, measured_path=None):
+def summarise(path, rigid_path=None, measured_path=None, measurement=None):
+    """The run's numbers; with ``measured_path``, its comparison of the ``measurement`` kind
+    (a key of COMPARISONS) with that file."""
     ds = open_result(path)
     at, sc = ds.attrs, ds.attrs["scene"]
     out = {"status": at["status"], "failure": at.get("failure"), "scene": sc.to_dict(),
@@ -21,7 +26,8 @@ def summarise(path, rigid_path=None, measured_path=None):
            "water_level": water_level(ds), "submerged_surface": submerged_surface(ds),
            "inside_solids": inside_solids(ds), "water_volume_change_percent": water_volume_change(ds)}
     if measured_path:
-        out["measured_surface"] = against_measured_surface(ds, read_measured_surface(measured_path))
+        read, compare = COMPARISONS[measurement]
+        out[measurement] = compare(ds, read(measured_path))
     if at["status"] == "complete" and sc.initial.kind == "solitary":
         out["rigid"] = rigid_validation(ds)
         if sc.porous:
@@ -33,4 +39,4 @@ if __name__ == "__main__" or "snakemake" in globals():
     rigid = snakemake.input.rigid or None  # noqa: F821
     measured = snakemake.input.measured or None  # noqa: F821
     with open(snakemake.output[0], "w") as f:  # noqa: F821
-        json.dump(summarise(snakemake.input.run, rigid, measured), f, indent=1)  # noqa: F821
+        json.dump(summarise(snakemake.input.run, rigid, measured, snakemake.params.measurement), f, indent=1)  # noqa: F821

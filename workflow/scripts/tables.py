@@ -1,5 +1,5 @@
-"""Sweep tables from the per-run summaries: the interface layer (B, model), and dr and the solver
-tolerance with run time; the convergence sweeps with each run's errors, and from them the observed
+"""Sweep tables from the per-run summaries: the interface layer (B, model), and dr, the solver
+tolerance and the time step's C with run time (the dam break's front against the measured one); the convergence sweeps with each run's errors, and from them the observed
 orders and the Richardson limits (`isph.convergence`)."""
 
 import csv
@@ -29,8 +29,12 @@ def _row(name, summary):
     return {"run": name, "case": sc["name"], "dr": sc["numerics"]["dr"],
             "interface_model": sc["interface"]["model"] if sc["porous"] else "",
             "interface_width": sc["interface"]["width"] if sc["porous"] else "",
-            "tolerance": sc["numerics"]["tolerance"],
+            "tolerance": sc["numerics"]["tolerance"], "courant": sc["numerics"]["courant"],
+            "amplitude": sc["initial"]["amplitude"],
             "status": summary["status"], "error_percent": _error(summary),
+            "front_rms": summary.get("measured_front", {}).get("rms"),
+            "front_rms_column_width": summary.get("measured_front", {}).get("column_width"), "steps": summary["steps"],
+            "ppe_iterations": summary["ppe_iterations_mean"],
             "celerity_error_percent": summary.get("rigid", {}).get("celerity_error_percent"),
             "wall_seconds": summary["wall_seconds"], "particles": summary["particles"],
             "particle_steps": summary["particle_steps"]}
@@ -97,6 +101,28 @@ def _orders(rows):
     return out
 
 
+CREST_RESOLUTION = 0.1  # / dr: the fitted crest height's resolution (tests/test_surface.py)
+
+
+def _courant_bars(rows):
+    """Whether each run of the time-step sweep keeps its case's bar: it completes, and its error
+    is no worse than at the paper's C = 0.1 by more than the resolution of what is measured: for a
+    wave, the height error by 0.1 dr/a (the crest fit's resolution); for a dam break, the front's
+    RMS difference from the measured one (in Z = x/a) by one spacing dr/a (the front is a
+    particle's position)."""
+    paper = {r["case"]: r for r in rows if r["courant"] == 0.1 and r["status"] == "complete"}
+    for r in rows:
+        reference = paper.get(r["case"])
+        if r["status"] != "complete" or reference is None:
+            r["keeps_bar"] = False
+        elif r["front_rms"] is not None:
+            r["keeps_bar"] = r["front_rms"] <= reference["front_rms"] + r["dr"] / r["front_rms_column_width"]
+        else:
+            a = r["amplitude"]
+            r["keeps_bar"] = r["error_percent"] <= reference["error_percent"] + 100 * CREST_RESOLUTION * r["dr"] / a
+    return rows
+
+
 def write(path, rows):
     with open(path, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -112,6 +138,8 @@ def main(tables, out):
             rows = [_convergence_row(n, _load(n)) for n in names]
             write(out[table], rows)
             write(out["orders"], _orders(rows))
+        elif table == "courant":
+            write(out[table], _courant_bars([_row(n, _load(n)) for n in names]))
         else:
             write(out[table], [_row(n, _load(n)) for n in names])
 
