@@ -101,6 +101,7 @@ class Writer:
         ds.createDimension("step", None)
         ds.createDimension("sample", None)
         ds.createDimension("gauge", len(gauges))
+        ds.createDimension("probe", len(scene.output.probes))
         self._var("trajectory", "i4", ("trajectory",), "1", "particle index", cf_role="trajectory_id")
         ds["trajectory"][:] = np.arange(particles.n)
         self._var("kind", "i1", ("trajectory",), "1", "particle kind",
@@ -120,6 +121,11 @@ class Writer:
         ds["gauge_x"][:] = np.asarray(gauges, float)
         self._var("gauge_elevation", "f8", ("sample", "gauge"), "m",
                   "free-surface elevation above the still-water level at the gauge")
+        for axis, column in (("x", 0), ("y", 1)):
+            self._var(f"probe_{axis}", "f8", ("probe",), "m", f"{axis} of the pressure probe")
+            ds[f"probe_{axis}"][:] = np.array([q[column] for q in scene.output.probes], float)
+        self._var("probe_pressure", "f8", ("sample", "probe"), "Pa",
+                  "pressure at the probe (isph.probes; NaN where it is dry)")
         self._steps = []
         self.records = {"time": 0, "step": 0, "sample": 0}
 
@@ -160,12 +166,13 @@ class Writer:
     def step(self, **values):
         self._steps.append(values)
 
-    def sample(self, gauge_elevation, **values):
+    def sample(self, gauge_elevation, probe_pressure, **values):
         k = self.records["sample"]
         self.records["sample"] += 1
         for name, value in values.items():
             self.ds[name][k] = value
         self.ds["gauge_elevation"][k, :] = gauge_elevation
+        self.ds["probe_pressure"][k, :] = probe_pressure
         self.flush()
 
     def flush(self):

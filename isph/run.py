@@ -13,6 +13,7 @@ from isph import checkpoint
 from isph.build import build
 from isph.output import Writer
 from isph.porous import particle_volume
+from isph.probes import probe_pressure
 from isph.health import Unstable
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
@@ -67,7 +68,10 @@ def _sample(writer, state):
     fluid = float(np.sum(P.m[:nf] / P.rho[:nf]))
     rest = state.rest_density[:nf]  # the water's volume m/ρ0 of a particle is n̄ of its m/ρ (isph.porous)
     water = float(np.sum(P.m[:nf] * (rest / sc.water.density) / np.where(state.surface[:nf], rest, P.rho[:nf])))
-    writer.sample(gauges, sample_time=state.t, crest_height=height, crest_x=position,
+    rows = state.n_rows  # fluid and wall particles
+    probes = probe_pressure(sc.output.probes, P.x[:rows], P.y[:rows], P.p[:rows], P.m[:rows] / P.rho[:rows],
+                            np.arange(rows) < nf, state.h, state.kernel)
+    writer.sample(gauges, probes, sample_time=state.t, crest_height=height, crest_x=position,
                   fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()))
 
 

@@ -144,6 +144,7 @@ class Numerics:
 class Output:
     times: list = _spec("times at which particle fields are written (s)", [])
     gauges: list = _spec("x of the wave gauges (m)", [])
+    probes: list = _spec("points [x, y] of the pressure probes (m; isph.probes)", [], points=True)
     crest: bool = _spec("track the crest height and position", True)
     interval: float = _spec("time between samples of the crest, gauges and volume (s)", 0.01,
                             gt=0.0, le=10.0)
@@ -197,6 +198,12 @@ def _check_value(key, value, f):
     meta, kind = f.metadata, f.type
     if kind is float and isinstance(value, int) and not isinstance(value, bool):
         value = float(value)
+    if kind is list and meta.get("points"):
+        if not isinstance(value, list) or not all(
+                isinstance(q, list) and len(q) == 2 and all(isinstance(c, (int, float)) and not isinstance(c, bool)
+                                                            for c in q) for q in value):
+            raise SceneError(f"{key}: expected a list of points [x, y], got {value!r}")
+        return [[float(c) for c in q] for q in value]
     if kind is list:
         if not isinstance(value, list) or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
                                                   for v in value):
@@ -329,6 +336,10 @@ def check_scene(s):
     for x in s.output.gauges:
         if not 0 < x < L:
             raise SceneError(f"output.gauges: {x} is out of range: allowed 0 < x < tank.length = {L}")
+    for x, y in s.output.probes:
+        if not (0 <= x <= L and 0 <= y <= H):
+            raise SceneError(f"output.probes: [{x}, {y}] is out of range: allowed 0 <= x <= tank.length = {L}, "
+                             f"0 <= y <= tank.height = {H}")
     if s.numerics.dt:
         u0 = initial_speed(s)
         if u0 > 0 and s.numerics.dt > s.numerics.courant * dr / u0:

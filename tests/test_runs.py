@@ -60,6 +60,22 @@ def test_hydrostatic_bed_pressure_within_2_percent(still):
     assert bed_pressure(still, 1.0) == pytest.approx(expected, rel=0.02)
 
 
+def test_pressure_probes_read_the_hydrostatic_pressure(still):
+    """The still tank's probes (on the bed, in the water, on the left wall's face) read
+    ρ g (d − y) within the bed pressure's 2 % bar over the last half second; the probe in the air
+    is dry (NaN) at every sample."""
+    sc = still.attrs["scene"]
+    late = still["sample_time"].values >= 0.5
+    for k, (x, y) in enumerate(sc.output.probes):
+        assert float(still["probe_x"][k]) == x and float(still["probe_y"][k]) == y
+        reading = still["probe_pressure"].values[late, k]
+        if y > sc.water.level:
+            assert np.all(np.isnan(still["probe_pressure"].values[:, k]))
+        else:
+            expected = sc.water.density * sc.water.gravity * (sc.water.level - y)
+            assert np.all(np.abs(reading - expected) <= 0.02 * sc.water.density * sc.water.gravity * sc.water.level), k
+
+
 def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
     """Issue 2's bar, 1 % of √(g d) = 14 mm/s; measured 2.3 mm/s after 1 s (the peak, 12.3 mm/s, is
     at 0.01 s, as the surface rows settle from the lattice). With the symmetric gradient: 0.21 m/s."""
