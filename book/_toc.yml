@@ -3,6 +3,7 @@ root: intro
 chapters:
   - file: model
   - file: validation
+  - file: paddle
   - file: porous
   - file: experiment
   - file: flow

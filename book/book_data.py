@@ -52,7 +52,8 @@ HEADERS = {  # column: header with its units
     "order_whole_crest_error": "± p over those", "monotone": "falls at every refinement", "order": "observed order p",
     "order_error": "± p (standard error)", "height_ratio_limit": "H/H_ref as dr → 0 (Richardson)",
     "height_ratio_limit_error": "± (from ± p)", "courant": "C", "front_rms": "front RMS of Z = x/a",
-    "keeps_bar": "keeps its bar", "richardson_order": "p of the extrapolation (the exact case's)",
+    "keeps_bar": "keeps its bar", "gauge": "gauge x (m)", "arrival": "crest arrival (s)",
+    "height_ratio": "crest / H", "initial_condition_ratio": "crest / a, wave from (25)-(26)", "richardson_order": "p of the extrapolation (the exact case's)",
 }
 
 

@@ -12,6 +12,7 @@ cases:                       # run name: scene file
   porous_dam_break: data/scenes/porous_dam_break.toml   # Liu et al. (1999): against an experiment
   porous_filling: data/scenes/porous_filling.toml       # water into a dry porous box
   dam_break: data/scenes/dam_break.toml                 # the speed peer's dam break, against Martin & Moyce (1952)
+  paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a Goring paddle
 
 overrides: []                # --set values given to every run
 

@@ -15,6 +15,7 @@ cases:
     scene: data/scenes/porous_filling.toml
     overrides: ["numerics.dr=0.005"]
   dam_break: data/scenes/dam_break.toml
+  paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a Goring paddle
 
 overrides: ["numerics.dr=0.02"]  # the paper's Δt = 0.001 s, as the validation page's bars assume
 

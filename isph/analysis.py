@@ -10,7 +10,8 @@ from isph.kernels import KERNELS, kernel_value
 from isph.porous import block_permeability, particle_volume
 from isph.scene import Scene
 from isph.surface import fit_crest, surface_height
-from isph.theory import SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height
+from isph.theory import (SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height,
+                         solitary_celerity)
 
 VALIDATION_WINDOW = (0.1, 1.2)  # s: the paper's Figs 4-6 span
 PROFILE_EXTENT = 0.05  # profiles are compared where (25) exceeds this fraction of a
@@ -174,6 +175,40 @@ def against_measured_front(ds, measured):
     gap = z - z_measured[reached]
     return {"column_width": a, "T": t_measured[reached].tolist(), "measured": z_measured[reached].tolist(),
             "simulated": z.tolist(), "rms": float(np.sqrt(np.mean(gap ** 2))), "largest": float(np.max(np.abs(gap)))}
+
+
+def _peak(t, e):
+    """Time and height of the highest sample of a gauge record e(t) (a laboratory's wave height at
+    a gauge), refined by the parabola through it and its neighbours."""
+    i = int(np.clip(np.argmax(e), 1, e.size - 2))
+    a, b, c = e[i - 1], e[i], e[i + 1]
+    curvature = a - 2 * b + c
+    shift = 0.5 * (a - c) / curvature if curvature < 0 else 0.0
+    return float(t[i] + shift * (t[i + 1] - t[i])), float(b - 0.25 * (a - c) * shift)
+
+
+def gauge_crests(ds):
+    """Arrival time and height of the highest crest at each gauge (`_peak`)."""
+    t, e = ds["sample_time"].values, ds["gauge_elevation"].values
+    peaks = [_peak(t, e[:, k]) for k in range(e.shape[1])]
+    return tuple(np.array(v) for v in zip(*peaks))
+
+
+def paddle_validation(ds):
+    """A paddle-made solitary wave at the gauges: each gauge's crest height and arrival time, the
+    celerity fitted to the arrival times by least squares, against the target H and
+    c = √(g(d + H)) (Goring's wave is (25) of that height)."""
+    sc = ds.attrs["scene"]
+    target, depth = sc.paddle.height, sc.paddle.depth or sc.water.level
+    arrival, height = gauge_crests(ds)
+    x = ds["gauge_x"].values
+    celerity = float(np.polyfit(arrival, x, 1)[0])
+    expected = float(solitary_celerity(target, depth, sc.water.gravity))
+    return {"gauge_x": x.tolist(), "arrival": arrival.tolist(), "height": height.tolist(),
+            "height_ratio": (height / target).tolist(),
+            "height_error_percent_max": float(100 * np.max(np.abs(height / target - 1))),
+            "celerity": celerity, "celerity_expected": expected,
+            "celerity_error_percent": 100 * (celerity / expected - 1)}
 
 
 def crest_history(ds, window=VALIDATION_WINDOW):

@@ -3,7 +3,7 @@ the typed state each stage shares, and the list of stages the scene's physics ne
 
 import numpy as np
 
-from isph import porous, shifting, stepper, walls
+from isph import paddle, porous, shifting, stepper, walls
 from isph.health import Health, health_check
 from isph.kernels import KERNELS
 from isph.neighbours import Grid, NeighbourList
@@ -26,6 +26,7 @@ def stages_for(scene):
         (porous.porous_drag, has_porous),
         (porous.interface_velocity, has_porous and interface == "paper"),
         (stepper.drift, True),
+        (paddle.move_paddle, scene.paddle.motion != "none"),
         (stepper.neighbours_predicted, True),
         (porous.pore_density, pores),
         (stepper.density_and_surface, True),
@@ -72,7 +73,8 @@ def build(scene):
         expansion=np.zeros(P.n), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
         wet=np.ones(P.n, bool), walls=walls.WallContact(walls.solid_boxes(scene)) if numerics.wall_contact else None,
         porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None,
-        shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None)
+        shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None,
+        paddle=paddle.Paddle.of(scene, P) if scene.paddle.motion != "none" else None)
     if state.porous and state.porous.pores:  # the walls' rest density for good, the fluid's at t = 0
         state.porous.pores.rest_density(n_rows, P.x, P.y, scene.water.density, state.rest_density)
         P.rho[:] = state.rest_density

@@ -72,7 +72,9 @@ def _sample(writer, state):
     probes = probe_pressure(sc.output.probes, P.x[:rows], P.y[:rows], P.p[:rows], P.m[:rows] / P.rho[:rows],
                             np.arange(rows) < nf, state.h, state.kernel)
     writer.sample(gauges, probes, sample_time=state.t, crest_height=height, crest_x=position,
-                  fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()))
+                  fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()),
+                  paddle_x=state.paddle.x if state.paddle else np.nan,
+                  paddle_force=state.paddle.force(P, dr) if state.paddle else np.nan)
 
 
 def _start(scene, path):

@@ -94,6 +94,16 @@ class PorousBlock(Block):
 
 
 @dataclass(frozen=True)
+class Paddle:
+    motion: str = _spec("the tank's left wall as a piston wavemaker: 'none' (a fixed wall), 'goring' "
+                        "(Goring 1978: the solitary wave of height H), or 'table' (x(t) from file)", "none",
+                        choices=("none", "goring", "table"))
+    height: float = _spec("H of Goring's solitary wave (m)", 0.0, ge=0.0)
+    depth: float = _spec("d of Goring's motion (m); 0 means the still-water level", 0.0, ge=0.0)
+    file: str = _spec("CSV of t_s, x_m: the paddle's position for motion = 'table'", "")
+
+
+@dataclass(frozen=True)
 class Interface:
     model: str = _spec("water/porous interface: the paper's (22)-(24) layer, Gui et al.'s averaged "
                        "4 dr layer, or none", "paper", choices=("paper", "averaged", "none"))
@@ -162,6 +172,7 @@ class Scene:
     water_blocks: list = _spec("extra rectangles of water (e.g. a dam-break column)", [])
     porous: list = _spec("porous blocks", [])
     interface: Interface = _spec("water/porous interface", Interface())
+    paddle: Paddle = _spec("piston wavemaker (isph.paddle)", Paddle())
 
     @property
     def wave_depth(self):
@@ -182,7 +193,7 @@ class Scene:
 
 
 SECTIONS = {"tank": Tank, "water": Water, "numerics": Numerics, "initial": Initial, "output": Output,
-            "interface": Interface}
+            "interface": Interface, "paddle": Paddle}
 BLOCK_LISTS = {"solids": Block, "water_blocks": Block, "porous": PorousBlock}
 
 
@@ -327,6 +338,7 @@ def check_scene(s):
             raise SceneError(f"initial.crest_x = {s.initial.crest_x} is out of range: allowed 0 < x < {L}")
         if s.water.level + a > H:
             raise SceneError(f"initial.amplitude = {a} is out of range: crest above tank.height = {H}")
+    _check_paddle(s)
     for t in s.output.times:
         if not 0 < t <= s.numerics.t_end:
             raise SceneError(f"output.times: {t} is out of range: allowed 0 < t <= numerics.t_end = "
@@ -345,6 +357,35 @@ def check_scene(s):
         if u0 > 0 and s.numerics.dt > s.numerics.courant * dr / u0:
             raise SceneError(f"numerics.dt = {s.numerics.dt} is out of range: allowed <= "
                              f"{s.numerics.courant * dr / u0:.3g} = courant·dr/u_max at t = 0 (21)")
+
+
+def _check_paddle(s):
+    """Goring's wave within the solitary limit; a stroke, given or Goring's, inside the tank."""
+    import numpy as np
+
+    from isph.paddle import goring_stroke, read_motion
+
+    p, L = s.paddle, s.tank.length
+    if p.motion == "goring":
+        d = p.depth or s.water.level
+        if p.height <= 0 or d <= 0:
+            raise SceneError(f"paddle.height = {p.height} is out of range: allowed > 0 over water > 0 m deep")
+        if p.height / d > SOLITARY_LIMIT:
+            raise SceneError(f"paddle.height / depth = {p.height / d:.3g} is out of range: allowed <= "
+                             f"{SOLITARY_LIMIT} (the solitary-wave limit)")
+        stroke = goring_stroke(p.height, d)
+    elif p.motion == "table":
+        try:
+            t, x = read_motion(p.file)
+        except (OSError, ValueError, IndexError) as err:
+            raise SceneError(f"paddle.file = {p.file!r}: not a readable CSV of t_s, x_m ({err})") from None
+        if t.size < 2 or np.any(np.diff(t) <= 0) or t[0] < 0 or np.min(x) < 0:
+            raise SceneError(f"paddle.file = {p.file!r}: allowed t_s >= 0 increasing, x_m >= 0, two rows or more")
+        stroke = float(np.max(x))
+    else:
+        return
+    if stroke >= L:
+        raise SceneError(f"paddle stroke = {stroke:.4g} m is out of range: allowed < tank.length = {L}")
 
 
 def _check_porous(s, k, b):

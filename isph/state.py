@@ -1,6 +1,6 @@
 """What one step shares between its stages: a `State` of typed fields, each owned by the module
 whose physics it is. `isph.build` makes it from a scene; the stages (`isph.stepper`,
-`isph.porous`, `isph.walls`, `isph.shifting`, `isph.health`) read and write it; `isph.run` carries it from step to
+`isph.porous`, `isph.walls`, `isph.shifting`, `isph.paddle`, `isph.health`) read and write it; `isph.run` carries it from step to
 step, and a checkpoint pickles it whole."""
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import numpy as np
 if TYPE_CHECKING:
     from isph.health import Health
     from isph.neighbours import NeighbourList
+    from isph.paddle import Paddle
     from isph.particles import Particles
     from isph.porous import PorousBed
     from isph.pressure import PressureSolver
@@ -55,6 +56,7 @@ class State:
     walls: WallContact | None = None
     porous: PorousBed | None = None
     shifting: Shifting | None = None
+    paddle: Paddle | None = None
     t: float = 0.0
     step: int = 0
     dt: float = 0.0

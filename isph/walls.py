@@ -4,6 +4,7 @@ tank's walls and each of the scene's solid blocks alike.
 Near the free surface wall and fluid particles both carry the surface pressure, and the pressure
 alone does not stop a particle from crossing a wall (README, the numerical method)."""
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -41,6 +42,11 @@ def solid_boxes(scene):
 class WallContact:
     boxes: list = field(default_factory=list)  # `solid_boxes` of the scene
     held: int = 0  # fluid particles held back in the latest step (written to the output)
+
+
+def move_left_wall(contact, x):
+    """The tank's left wall (the first of `solid_boxes`) with its face at x: a paddle's."""
+    contact.boxes[0] = dataclasses.replace(contact.boxes[0], x1=x)
 
 
 def wall_contact(s):

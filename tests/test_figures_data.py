@@ -338,3 +338,23 @@ def test_dam_break_front():
         z = np.array(front["simulated"])
         assert np.all(z >= 1.0) and np.all(z * a <= sc["tank"]["length"]) and np.all(np.diff(z) > 0)
         assert np.isclose(front["rms"], np.sqrt(np.mean((z - front["measured"]) ** 2)))
+
+
+def test_paddle_page():
+    """The paddle page: the paddle moves forward only and ends at Goring's stroke (to its 0.2 %);
+    the crest arrives at the gauges in order, its celerity is the least-squares slope of the
+    gauges' x against the arrivals, and the errors are recomputed from the heights and celerity."""
+    from isph.paddle import goring_stroke
+
+    ds = open_result(RESULTS / "runs" / "paddle_solitary.nc")
+    sc = ds.attrs["scene"]
+    x = ds["paddle_x"].values
+    assert np.all(np.diff(x) >= 0) and x[-1] == pytest.approx(goring_stroke(sc.paddle.height, sc.water.level), rel=2e-3)
+    assert np.all(np.isfinite(ds["paddle_force"].values))
+    v = summary("paddle_solitary")["paddle"]
+    assert np.all(np.diff(v["arrival"]) > 0) and v["gauge_x"] == sc.output.gauges
+    assert v["celerity"] == pytest.approx(np.polyfit(v["arrival"], v["gauge_x"], 1)[0], rel=1e-12)
+    assert v["celerity_error_percent"] == pytest.approx(100 * (v["celerity"] / v["celerity_expected"] - 1))
+    ratio = np.array(v["height"]) / sc.paddle.height
+    assert np.allclose(ratio, v["height_ratio"]) and v["height_error_percent_max"] == pytest.approx(
+        100 * np.max(np.abs(ratio - 1)))

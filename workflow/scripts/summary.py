@@ -3,8 +3,8 @@
 import json
 
 from isph.analysis import (against_measured_front, against_measured_surface, inside_solids, open_result,
-                           porous_validation, read_measured_front, read_measured_surface, rigid_validation,
-                           submerged_surface, water_level, water_volume_change)
+                           paddle_validation, porous_validation, read_measured_front, read_measured_surface,
+                           rigid_validation, submerged_surface, water_level, water_volume_change)
 
 COMPARISONS = {"measured_surface": (read_measured_surface, against_measured_surface),  # kind of measurement:
                "measured_front": (read_measured_front, against_measured_front)}  # its reader and comparison
@@ -28,6 +28,8 @@ def summarise(path, rigid_path=None, measured_path=None, measurement=None):
     if measured_path:
         read, compare = COMPARISONS[measurement]
         out[measurement] = compare(ds, read(measured_path))
+    if at["status"] == "complete" and sc.paddle.motion == "goring":
+        out["paddle"] = paddle_validation(ds)
     if at["status"] == "complete" and sc.initial.kind == "solitary":
         out["rigid"] = rigid_validation(ds)
         if sc.porous:

@@ -1,0 +1,64 @@
+"""The piston wavemaker (isph.paddle): Goring's motion, the paddle's particles following it, and
+its bad input."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from isph.build import build
+from isph.paddle import goring_motion, goring_stroke
+from isph.run import speed_max, time_step
+from isph.scene import SceneError, load_scene
+from isph.theory import solitary_celerity
+
+SCENE = Path(__file__).resolve().parent.parent / "data" / "scenes" / "paddle_solitary.toml"
+H, D, G = 0.06, 0.2, 9.8
+
+
+def test_goring_motion_covers_the_stroke_and_moves_with_the_crest():
+    """The motion starts at rest and ends at the stroke S = 2H/(kd), to 0.2 % of S (the wave's
+    sech² tail beyond χ = ±3.8); at mid-stroke the paddle moves with the water under the crest,
+    c H/(d + H), to the RK4 step's 1e-3 (the speed is a finite difference of the table)."""
+    t, x = goring_motion(H, D, G)
+    stroke = goring_stroke(H, D)
+    assert x[0] == 0.0 and np.all(np.diff(x) >= 0)
+    assert x[-1] == pytest.approx(stroke, rel=2e-3)
+    mid = np.searchsorted(x, stroke / 2)
+    speed = (x[mid + 1] - x[mid - 1]) / (t[mid + 1] - t[mid - 1])
+    assert speed == pytest.approx(solitary_celerity(H, D, G) * H / (D + H), rel=1e-3)
+
+
+def test_paddle_particles_follow_the_motion_and_hold_the_water_back():
+    """After 40 steps the paddle's wall and dummy rows sit at their rest x plus X(t), move at the
+    step's mean speed, and every fluid particle is in front of the paddle's face."""
+    scene = load_scene(SCENE, ["numerics.dr=0.02"])
+    state, stepper = build(scene)
+    for _ in range(40):
+        stepper.step(time_step(scene, speed_max(state)))
+    paddle, P = state.paddle, state.particles
+    X = paddle.position(state.t)
+    assert X > 0 and paddle.x == X
+    assert np.allclose(P.x[paddle.index], paddle.x_rest + X)
+    previous = paddle.position(state.t - scene.numerics.dt)
+    assert np.allclose(P.u[paddle.index], (X - previous) / scene.numerics.dt)
+    assert np.all(P.x[:state.n_fluid] > X)
+
+
+@pytest.mark.parametrize("override, key", [
+    ("paddle.height=0.2", "paddle.height / depth"),  # H/d = 1 > the solitary limit
+    ("paddle.height=0", "paddle.height"),
+    ("paddle.motion='flap'", "paddle.motion"),
+    ("paddle.motion='table'", "paddle.file"),  # no file
+])
+def test_bad_paddle(override, key):
+    with pytest.raises(SceneError, match=key.replace(".", r"\.")):
+        load_scene(SCENE, [override])
+
+
+def test_paddle_stroke_longer_than_the_tank(tmp_path):
+    table = tmp_path / "stroke.csv"
+    table.write_text("t_s,x_m\n0,0\n1,2.5\n")
+    with pytest.raises(SceneError, match="paddle stroke = 2.5 m is out of range: allowed < tank.length = 2.0"):
+        load_scene(SCENE, ["tank.length=2.0", "paddle.motion='table'", f"paddle.file='{table}'"])
+    assert load_scene(SCENE, ["paddle.motion='table'", f"paddle.file='{table}'"]).paddle.motion == "table"
