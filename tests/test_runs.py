@@ -160,7 +160,7 @@ def test_killed_run_resumes_to_the_same_data(tmp_path, scenes):
     assert b.attrs["status"] == "complete" and "--resume" in b.attrs["history"]
     for name in a.variables:
         if name != "wall_time":
-            assert np.array_equal(a[name].values, b[name].values), name
+            assert np.array_equal(a[name].values, b[name].values, equal_nan=True), name  # NaN: no paddle
     again = subprocess.run(args + ["--resume"], capture_output=True, text=True)
     assert again.returncode == 0 and "already complete" in again.stdout
 
