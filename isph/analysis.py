@@ -177,34 +177,34 @@ def against_measured_front(ds, measured):
             "simulated": z.tolist(), "rms": float(np.sqrt(np.mean(gap ** 2))), "largest": float(np.max(np.abs(gap)))}
 
 
-def _peak(t, e):
-    """Time and height of the highest sample of a gauge record e(t) (a laboratory's wave height at
-    a gauge), refined by the parabola through it and its neighbours."""
-    i = int(np.clip(np.argmax(e), 1, e.size - 2))
-    a, b, c = e[i - 1], e[i], e[i + 1]
-    curvature = a - 2 * b + c
-    shift = 0.5 * (a - c) / curvature if curvature < 0 else 0.0
-    return float(t[i] + shift * (t[i + 1] - t[i])), float(b - 0.25 * (a - c) * shift)
-
-
-def gauge_crests(ds):
-    """Arrival time and height of the highest crest at each gauge (`_peak`)."""
-    t, e = ds["sample_time"].values, ds["gauge_elevation"].values
-    peaks = [_peak(t, e[:, k]) for k in range(e.shape[1])]
-    return tuple(np.array(v) for v in zip(*peaks))
+def crest_at_gauges(ds):
+    """The fitted crest (`isph.surface.crest`, the validation's measure) as it passes the gauges:
+    the last unbroken run of samples whose crest lies between the first and the last gauge (a
+    fit before the wave has formed may land there too, but not in that run); at each gauge the
+    time the crest passes it and its height then (linear between samples), and the celerity, the
+    least-squares slope of the crest's position against time over those samples."""
+    t, height, x = (ds[name].values for name in ("sample_time", "crest_height", "crest_x"))
+    gauges = ds["gauge_x"].values
+    between = np.isfinite(x) & (x >= gauges.min()) & (x <= gauges.max())
+    last = np.flatnonzero(between)[-1]
+    first = last
+    while first > 0 and between[first - 1]:
+        first -= 1
+    t, height, x = t[first:last + 1], height[first:last + 1], x[first:last + 1]
+    order = np.argsort(x)
+    return (np.interp(gauges, x[order], t[order]), np.interp(gauges, x[order], height[order]),
+            float(np.polyfit(t, x, 1)[0]))
 
 
 def paddle_validation(ds):
-    """A paddle-made solitary wave at the gauges: each gauge's crest height and arrival time, the
-    celerity fitted to the arrival times by least squares, against the target H and
-    c = √(g(d + H)) (Goring's wave is (25) of that height)."""
+    """A paddle-made solitary wave (`crest_at_gauges`) against its target: the crest's height at
+    each gauge against H, the celerity against c = √(g(d + H)) (Goring's wave is (25) of that
+    height)."""
     sc = ds.attrs["scene"]
     target, depth = sc.paddle.height, sc.paddle.depth or sc.water.level
-    arrival, height = gauge_crests(ds)
-    x = ds["gauge_x"].values
-    celerity = float(np.polyfit(arrival, x, 1)[0])
+    arrival, height, celerity = crest_at_gauges(ds)
     expected = float(solitary_celerity(target, depth, sc.water.gravity))
-    return {"gauge_x": x.tolist(), "arrival": arrival.tolist(), "height": height.tolist(),
+    return {"gauge_x": ds["gauge_x"].values.tolist(), "arrival": arrival.tolist(), "height": height.tolist(),
             "height_ratio": (height / target).tolist(),
             "height_error_percent_max": float(100 * np.max(np.abs(height / target - 1))),
             "celerity": celerity, "celerity_expected": expected,

@@ -342,8 +342,9 @@ def test_dam_break_front():
 
 def test_paddle_page():
     """The paddle page: the paddle moves forward only and ends at Goring's stroke (to its 0.2 %);
-    the crest arrives at the gauges in order, its celerity is the least-squares slope of the
-    gauges' x against the arrivals, and the errors are recomputed from the heights and celerity."""
+    the crest passes the gauges in order; the celerity is the least-squares slope of the fitted
+    crest's position against time between the first and last gauge, and the errors are recomputed
+    from the heights and the celerity."""
     from isph.paddle import goring_stroke
 
     ds = open_result(RESULTS / "runs" / "paddle_solitary.nc")
@@ -353,7 +354,10 @@ def test_paddle_page():
     assert np.all(np.isfinite(ds["paddle_force"].values))
     v = summary("paddle_solitary")["paddle"]
     assert np.all(np.diff(v["arrival"]) > 0) and v["gauge_x"] == sc.output.gauges
-    assert v["celerity"] == pytest.approx(np.polyfit(v["arrival"], v["gauge_x"], 1)[0], rel=1e-12)
+    t, crest_x = ds["sample_time"].values, ds["crest_x"].values
+    run = (t >= v["arrival"][0] - 1e-9) & (t <= v["arrival"][-1] + 1e-9)  # the crest's samples between the gauges
+    assert np.all((crest_x[run] >= min(sc.output.gauges)) & (crest_x[run] <= max(sc.output.gauges)))
+    assert v["celerity"] == pytest.approx(np.polyfit(t[run], crest_x[run], 1)[0], rel=1e-6)
     assert v["celerity_error_percent"] == pytest.approx(100 * (v["celerity"] / v["celerity_expected"] - 1))
     ratio = np.array(v["height"]) / sc.paddle.height
     assert np.allclose(ratio, v["height_ratio"]) and v["height_error_percent_max"] == pytest.approx(
