@@ -17,7 +17,7 @@ SKIN = 0.2  # Verlet skin / h: a search every few steps (README, Speed)
 def stages_for(scene):
     """The stages of one step, in order, each with the scene condition that includes it."""
     numerics, has_porous, interface = scene.numerics, bool(scene.porous), scene.interface.model
-    pores = any(b.volume == "pores" for b in scene.porous)
+    pores = any(b.holds_water for b in scene.porous)
     corrected = numerics.pressure_gradient == "corrected"
     plan = [
         (porous.porous_media, has_porous),

@@ -89,7 +89,7 @@ def _water(scene, X, Y, layers):
     s = scene
     inside = (layers == 0) & (X > 0) & (X < s.tank.length) & (Y > 0) & (Y < s.tank.height)
     for b in s.porous:
-        if b.volume == "pores":  # filled by `_pore_water` instead
+        if b.holds_water:  # filled by `_pore_water` instead
             inside &= ~b.contains(X, Y)
     eta = _wave_elevation(s, X)
     under_wave = Y < s.water.level + eta
@@ -103,7 +103,7 @@ def _pore_water(scene):
     outside every solid."""
     dr, xs, ys = scene.numerics.dr, [], []
     for b in scene.porous:
-        if b.volume != "pores":
+        if not b.holds_water:
             continue
         columns = max(1, round((b.x1 - b.x0) * np.sqrt(b.porosity) / dr))
         sx = (b.x1 - b.x0) / columns

@@ -120,7 +120,7 @@ def particle_volume(blocks, x, y, dr):
     whose pores hold the water (n of the medium is water there)."""
     fraction = np.ones(np.shape(x))
     for b in blocks:
-        if b.volume == "pores":
+        if b.holds_water:
             fraction[b.contains(x, y)] = b.porosity
     return dr * dr / fraction
 
@@ -169,7 +169,7 @@ class PoreWater:
 
     @classmethod
     def of(cls, scene, h, kernel):
-        rows = [(b.x0, b.x1, b.y0, b.y1, 1.0 - b.porosity) for b in scene.porous if b.volume == "pores"]
+        rows = [(b.x0, b.x1, b.y0, b.y1, 1.0 - b.porosity) for b in scene.porous if b.holds_water]
         return cls(np.array(rows, float).reshape(-1, 5), kernel_stencil(h, kernel), 2.0 * h) if rows else None
 
     def rest_density(self, rows, x, y, rho0, out):

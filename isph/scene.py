@@ -88,6 +88,11 @@ class PorousBlock(Block):
                         choices=("block", "pores"))
 
     @property
+    def holds_water(self):
+        """Whether its pores hold the water (volume = 'pores'), not the paper's block volume."""
+        return self.volume == "pores"
+
+    @property
     def law_keys(self):
         """The coefficient keys the block's law reads."""
         return FRICTION_LAWS[self.law]
@@ -402,7 +407,7 @@ def _check_porous(s, k, b):
         for name in b.law_keys:
             if getattr(b, name) <= 0:
                 raise SceneError(f"{key}.{name} = {getattr(b, name)} is out of range: allowed > 0 for law 'engelund'")
-    if b.volume == "pores":
+    if b.holds_water:
         if s.numerics.pressure_gradient != "corrected":
             raise SceneError(f"{key}.volume = 'pores' needs numerics.pressure_gradient = 'corrected' "
                              "(the symmetric gradient divides by the pores' apparent density)")
