@@ -8,7 +8,7 @@ import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
 from isph.porous import block_permeability, particle_volume
-from isph.scene import Scene
+from isph.scene import Scene, read_table
 from isph.surface import fit_crest, surface_height
 from isph.theory import (SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height,
                          solitary_celerity)
@@ -131,9 +131,8 @@ def settled_level(ds, last=0.5):
 
 def read_measured_surface(path):
     """A measured free surface: {t: (x, y)} from a CSV of t_s, x_m, eta_m (y above the tank's
-    bottom), comment lines starting with #; t = 0, the initial outline, is left out."""
-    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=1)
-    data = data[~np.isnan(data).any(axis=1)]
+    bottom) (`isph.scene.read_table`); t = 0, the initial outline, is left out."""
+    data = read_table(path)
     return {float(t): (data[data[:, 0] == t, 1], data[data[:, 0] == t, 2]) for t in np.unique(data[:, 0]) if t > 0}
 
 
@@ -153,11 +152,10 @@ def against_measured_surface(ds, measured):
 
 
 def read_measured_front(path):
-    """A measured surge front (Martin & Moyce 1952): (T, Z) from a CSV of T = t√(2g/a), Z = z/a,
-    comment lines starting with #."""
-    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=1)
-    data = data[~np.isnan(data).any(axis=1)]
-    return data[:, 0], data[:, 1]
+    """A measured surge front (Martin & Moyce 1952): (T, Z) from a CSV of T = t√(2g/a), Z = z/a
+    (`isph.scene.read_table`)."""
+    T, Z = read_table(path).T
+    return T, Z
 
 
 def against_measured_front(ds, measured):

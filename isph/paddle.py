@@ -13,10 +13,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from isph.particles import FLUID, WALL
+from isph.scene import read_table
 from isph.theory import solitary_celerity
 from isph.walls import move_left_wall
 
-GORING_STEP = 1e-4  # s: the RK4 step of the paddle's ODE (its stroke converges to 1e-6 of S)
+GORING_STEP = 1e-4  # s: the RK4 step of the paddle's ODE (halving it moves the motion by 2e-14 of S)
 
 
 def goring_stroke(height, depth):
@@ -47,19 +48,13 @@ def goring_motion(height, depth, gravity):
     return t, x
 
 
-def read_motion(path):
-    """(t, X) from a CSV of t_s, x_m (comment lines starting with #)."""
-    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=1)
-    data = data[~np.isnan(data).any(axis=1)]
-    return data[:, 0], data[:, 1]
-
-
 def paddle_motion(scene):
     """The (t, X) table of the scene's paddle."""
     p = scene.paddle
     if p.motion == "goring":
         return goring_motion(p.height, p.depth or scene.water.level, scene.water.gravity)
-    return read_motion(p.file)
+    t, x = read_table(p.file).T  # a CSV of t_s, x_m
+    return t, x
 
 
 @dataclass

@@ -12,6 +12,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from isph.theory import GRIMSHAW_LIMIT, grimshaw_velocity
 
 FRICTION_LAWS = {"paper": ("grain_diameter", "permeability", "forchheimer"),  # the keys each law reads
@@ -366,9 +368,7 @@ def check_scene(s):
 
 def _check_paddle(s):
     """Goring's wave within the solitary limit; a stroke, given or Goring's, inside the tank."""
-    import numpy as np
-
-    from isph.paddle import goring_stroke, read_motion
+    from isph.paddle import goring_stroke  # here, not at the top: isph.paddle imports read_table from this module
 
     p, L = s.paddle, s.tank.length
     if p.motion == "goring":
@@ -381,7 +381,7 @@ def _check_paddle(s):
         stroke = goring_stroke(p.height, d)
     elif p.motion == "table":
         try:
-            t, x = read_motion(p.file)
+            t, x = read_table(p.file).T
         except (OSError, ValueError, IndexError) as err:
             raise SceneError(f"paddle.file = {p.file!r}: not a readable CSV of t_s, x_m ({err})") from None
         if t.size < 2 or np.any(np.diff(t) <= 0) or t[0] < 0 or np.min(x) < 0:
@@ -443,6 +443,14 @@ def initial_speed(s):
     if s.initial.velocity == "paper":
         return a * math.sqrt(g / d)
     return math.sqrt(g * (d + a)) * a / (d + a)
+
+
+def read_table(path):
+    """The rows of a CSV table (a scene's paddle motion, a reference measurement): one header line
+    of column names, comment lines starting with #, as a 2-D array of numbers. genfromtxt reads the
+    header line, which follows the comments, as a row of NaN: it is left out."""
+    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=1, ndmin=2)
+    return data[~np.isnan(data).any(axis=1)]
 
 
 def load_scene(path, overrides=()):

@@ -1,6 +1,7 @@
 """Sweep tables from the per-run summaries: the interface layer (B, model), and dr, the solver
-tolerance and the time step's C with run time (the dam break's front against the measured one); the convergence sweeps with each run's errors, and from them the observed
-orders and the Richardson limits (`isph.convergence`)."""
+tolerance and the time step's C with run time (the dam break's front against the measured one);
+the convergence sweeps with each run's errors, and from them the observed orders and the
+Richardson limits (`isph.convergence`)."""
 
 import csv
 import json
