@@ -4,6 +4,7 @@ chapters:
   - file: model
   - file: validation
   - file: paddle
+  - file: runup
   - file: porous
   - file: experiment
   - file: flow

@@ -53,7 +53,9 @@ HEADERS = {  # column: header with its units
     "order_error": "± p (standard error)", "height_ratio_limit": "H/H_ref as dr → 0 (Richardson)",
     "height_ratio_limit_error": "± (from ± p)", "courant": "C", "front_rms": "front RMS of Z = x/a",
     "keeps_bar": "keeps its bar", "gauge": "gauge x (m)", "arrival": "crest arrival (s)",
-    "height_ratio": "crest / H", "initial_condition_ratio": "crest / a, wave from (25)-(26)", "richardson_order": "p of the extrapolation (the exact case's)",
+    "height_ratio": "crest / H", "height_over_depth": "H / d", "height_over_dr": "H / dr", "cot_beta": "cot β",
+    "runup_over_depth": "R / d", "law_over_depth": "R / d, Synolakis", "runup_error_percent": "R against the law (%)",
+    "runup_over_dr": "R / dr", "initial_condition_ratio": "crest / a, wave from (25)-(26)", "richardson_order": "p of the extrapolation (the exact case's)",
 }
 
 

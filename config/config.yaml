@@ -13,6 +13,11 @@ cases:                       # run name: scene file
   porous_filling: data/scenes/porous_filling.toml       # water into a dry porous box
   dam_break: data/scenes/dam_break.toml                 # the speed peer's dam break, against Martin & Moyce (1952)
   paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a Goring paddle
+  runup: data/scenes/runup.toml                         # run-up on a 1:19.85 beach, H/d = 0.04 (Synolakis 1987)
+  runup_low:                 # H/d = 0.02, its crest L = arccosh(√20)/γ = 3.56 m before the toe
+    scene: data/scenes/runup.toml
+    overrides: ["initial.amplitude=0.004", "initial.crest_x=2.44"]
+  still_beach: data/scenes/still_beach.toml             # the hydrostatic tank on the run-up case's beach
 
 overrides: []                # --set values given to every run
 
@@ -80,6 +85,10 @@ sweeps:
     cases: [dam_break]
     key: numerics.dr
     values: [0.04, 0.02, 0.01]
+  runup_dr:                  # the run-up's spacing: H/dr = 0.8 and 1.6 at H/d = 0.04 (the run-up page)
+    cases: [runup, runup_low]
+    key: numerics.dr
+    values: [0.01, 0.005]
   porosity:
     cases: [solitary_porous]
     key: porous.porosity

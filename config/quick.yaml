@@ -16,6 +16,11 @@ cases:
     overrides: ["numerics.dr=0.005"]
   dam_break: data/scenes/dam_break.toml
   paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a Goring paddle
+  runup: data/scenes/runup.toml
+  runup_low:
+    scene: data/scenes/runup.toml
+    overrides: ["initial.amplitude=0.004", "initial.crest_x=2.44"]
+  still_beach: data/scenes/still_beach.toml
 
 overrides: ["numerics.dr=0.02"]  # the paper's Δt = 0.001 s, as the validation page's bars assume
 
@@ -76,6 +81,10 @@ sweeps:
     values: [0.1, 0.7]
   dr_dam_break:
     cases: [dam_break]
+    key: numerics.dr
+    values: [0.04, 0.02]
+  runup_dr:
+    cases: [runup]
     key: numerics.dr
     values: [0.04, 0.02]
   ppe_source:

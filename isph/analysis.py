@@ -9,9 +9,10 @@ import xarray as xr
 from isph.kernels import KERNELS, kernel_value
 from isph.porous import block_permeability, particle_volume
 from isph.scene import Scene, read_table
+from isph.runup import sloping_faces
 from isph.surface import fit_crest, surface_height
 from isph.theory import (SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height,
-                         solitary_celerity)
+                         solitary_celerity, synolakis_runup)
 
 VALIDATION_WINDOW = (0.1, 1.2)  # s: the paper's Figs 4-6 span
 PROFILE_EXTENT = 0.05  # profiles are compared where (25) exceeds this fraction of a
@@ -207,6 +208,21 @@ def paddle_validation(ds):
             "height_error_percent_max": float(100 * np.max(np.abs(height / target - 1))),
             "celerity": celerity, "celerity_expected": expected,
             "celerity_error_percent": 100 * (celerity / expected - 1)}
+
+
+def runup_validation(ds):
+    """The run-up (`isph.runup`) against Synolakis's law (`isph.theory.synolakis_runup`): the
+    greatest sampled R of the run, for the wave's H/d on the slope 1 : cot β of the beach's face."""
+    sc = ds.attrs["scene"]
+    a, b = sloping_faces(sc)
+    run, rise = np.abs(b[0] - a[0])
+    depth, height = sc.wave_depth, sc.initial.amplitude
+    runup, t = ds["runup"].values, ds["sample_time"].values
+    k = int(np.nanargmax(runup))
+    law = float(synolakis_runup(height, depth, run / rise))
+    return {"height_over_depth": height / depth, "cot_beta": float(run / rise), "runup": float(runup[k]),
+            "runup_over_depth": float(runup[k] / depth), "time": float(t[k]), "law_over_depth": law / depth,
+            "runup_over_dr": float(runup[k] / sc.numerics.dr), "error_percent": float(100 * (runup[k] / law - 1))}
 
 
 def crest_history(ds, window=VALIDATION_WINDOW):

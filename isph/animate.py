@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from isph.export import open_isph, write_atomically
-from isph.scene import SceneError
+from isph.scene import SceneError, Solid
 
 FIELDS = {  # name: (label with units, colour map, diverging about 0)
     "pressure_deviation": ("p − ρ0 g (level − y) (Pa)", "coolwarm", True),
@@ -57,7 +57,7 @@ def colour_limits(ds, field, frames):
 
 def draw_tank(ax, ds):
     """Porous blocks (shaded sand) and solids (grey) of the scene, on the tank's extent."""
-    from matplotlib.patches import Rectangle
+    from matplotlib.patches import Polygon, Rectangle
 
     sc = scene_of(ds)
     for block in sc["porous"]:
@@ -65,8 +65,7 @@ def draw_tank(ax, ds):
         ax.add_patch(Rectangle(corner, width, height, facecolor="#d8c08a", alpha=0.5, zorder=0))
         ax.add_patch(Rectangle(corner, width, height, fill=False, edgecolor="#8c6d31", ls="--", lw=1.2, zorder=3))
     for block in sc["solids"]:
-        ax.add_patch(Rectangle((block["x0"], block["y0"]), block["x1"] - block["x0"], block["y1"] - block["y0"],
-                               facecolor="#555555", zorder=0))
+        ax.add_patch(Polygon(Solid(**block).corners, facecolor="#555555", zorder=0))
     dr = sc["numerics"]["dr"]
     ax.set(xlim=(-3.5 * dr, sc["tank"]["length"] + 3.5 * dr), ylim=(-3.5 * dr, sc["tank"]["height"] + dr),
            aspect="equal", xlabel="x (m)", ylabel="y (m)")

@@ -71,7 +71,7 @@ def build(scene):
         xs=P.x.copy(), ys=P.y.copy(), us=P.u.copy(), vs=P.v.copy(), ax=np.zeros(P.n), ay=np.zeros(P.n),
         surface=np.zeros(P.n, bool), rest_density=np.full(P.n, scene.water.density),
         expansion=np.zeros(P.n), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
-        wet=np.ones(P.n, bool), walls=walls.WallContact(walls.solid_boxes(scene)) if numerics.wall_contact else None,
+        wet=np.ones(P.n, bool), walls=walls.WallContact.of(scene) if numerics.wall_contact else None,
         porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None,
         shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None,
         paddle=paddle.Paddle.of(scene, P) if scene.paddle.motion != "none" else None)

@@ -48,6 +48,8 @@ SAMPLE_SERIES = {
                      "their rest density (per metre of width)"),
     "max_speed": ("m s-1", "largest fluid speed"),
     "front_x": ("m", "surge front: the largest x of a fluid particle"),
+    "runup": ("m", "run-up: the highest wet point of the sloping faces above the still-water level "
+                     "(isph.runup; NaN without one)"),
     "paddle_x": ("m", "position of the wavemaker's face (NaN without one)"),
     "paddle_force": ("N m-1", "the water's push on the wavemaker, per metre of width (NaN without one)"),
 }

@@ -1,17 +1,19 @@
 """Particles as a structure of flat arrays, and their construction from a scene.
 
-Particles sit on a square lattice of spacing dr, each at the centre of the dr × dr cell it
+Fluid particles sit on a square lattice of spacing dr, each at the centre of the dr × dr cell it
 stands for; in a porous block whose pores hold the water the lattice is 1/√n wider
-(`isph.porous`). Fluid particles fill the water; solid cells (outside the tank and inside solid
-blocks) within three cells of the water become boundary particles: the first layer are wall
-particles, the next two dummy particles (the paper's one row of walls and two of dummies).
-Particles are stored fluid first, then wall, then dummy, and none is created or destroyed.
+(`isph.porous`). The boundary particles lie in rows along the faces of the solids (the tank's
+walls and the scene's solids), dr apart along each face and (k + ½) dr behind it: the first row
+are wall particles, the next two dummy particles (the paper's one row of walls and two of
+dummies). Behind a face along the lattice's lines the rows fall on the lattice's cell centres,
+where the fluid's neighbours are. Particles are stored fluid first, then wall, then dummy, and
+none is created or destroyed.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
+import shapely
 from scipy.spatial import cKDTree
 
 from isph.kernels import kernel_value
@@ -49,22 +51,71 @@ class Particles:
         return int(np.count_nonzero(self.kind != DUMMY))
 
 
-def _lattice(scene):
+BOUNDARY_ROWS = 3  # one row of wall particles, two of dummies: the kernel's reach, 2h ≤ 2.6 dr
+
+
+def open_tank(scene):
+    """The tank's inside and the air above its walls' tops, less the solids, as a shapely polygon:
+    the walls are BOUNDARY_ROWS spacings thick, and their rows stop at the top, under the air."""
     dr, L, H = scene.numerics.dr, scene.tank.length, scene.tank.height
-    nx, ny = int(round(L / dr)), int(round(H / dr))
-    ix = np.arange(-3, nx + 3)
-    iy = np.arange(-3, ny + 1)
-    X, Y = np.meshgrid((ix + 0.5) * dr, (iy + 0.5) * dr, indexing="ij")
-    return X, Y
+    reach = (BOUNDARY_ROWS + 1) * dr
+    tank = shapely.union(shapely.box(0.0, 0.0, L, H), shapely.box(-reach, H, L + reach, H + reach))
+    return tank.difference(shapely.union_all([b.shape for b in scene.solids])) if scene.solids else tank
 
 
-def _solid_layers(scene, X, Y):
-    """Chessboard distance of each solid cell to the nearest open cell (0 for open cells)."""
-    L, H = scene.tank.length, scene.tank.height
-    solid = ((X < 0) | (X > L) | (Y < 0)) & (Y < H)
-    for b in scene.solids:
-        solid |= b.contains(X, Y)
-    return ndimage.distance_transform_cdt(solid, metric="chessboard")
+def _along(a, b, dr):
+    """a, then points about dr apart towards b (b is the next face's first): on a face along the
+    lattice's lines the lattice's cell centres at least dr/2 from both ends, in line with the
+    water's lattice; on any other face n − 1 points evenly between, n its length in whole spacings."""
+    for axis in (0, 1):
+        if a[1 - axis] == b[1 - axis]:
+            lo, hi = sorted((a[axis], b[axis]))
+            centres = (np.arange(np.ceil(lo / dr - 1e-9), np.floor(hi / dr - 1 + 1e-9) + 1) + 0.5) * dr
+            points = np.empty((centres.size + 1, 2))
+            points[0] = a
+            points[1:, axis] = centres if a[axis] == lo else centres[::-1]
+            points[1:, 1 - axis] = a[1 - axis]
+            return points
+    n = max(1, round(float(np.hypot(*(b - a))) / dr))
+    return a + np.outer(np.arange(n) / n, b - a)
+
+
+def _boundary_rows(scene):
+    """(x, y, row) of the boundary particles: points about dr apart on the curves (row + ½) dr
+    outside the open tank's faces, row < BOUNDARY_ROWS, up to the tank's top, mitred at the
+    corners as the lattice's cells are: rows parallel to each face, which behind a face along
+    the lattice's lines are its cell centres. Two points closer than 3dr/4 (where two faces' rows
+    meet) become one, halfway; a point within round-off of a cell centre is put on it."""
+    dr, L, H = scene.numerics.dr, scene.tank.length, scene.tank.height
+    domain, points, rows = open_tank(scene), [], []
+    for row in range(BOUNDARY_ROWS):
+        grown = domain.buffer((row + 0.5) * dr, join_style="mitre", mitre_limit=10.0)
+        for ring in shapely.get_rings(shapely.get_parts(grown)):
+            corners = shapely.get_coordinates(ring)
+            for a, b in zip(corners[:-1], corners[1:]):
+                points.append(_along(a, b, dr))
+                rows.append(np.full(len(points[-1]), row))
+    xy, row = np.concatenate(points), np.concatenate(rows)
+    cell = (np.round(xy / dr - 0.5) + 0.5) * dr
+    xy = np.where(np.abs(xy - cell) < 1e-6 * dr, cell, xy)
+    keep = (xy[:, 1] < H) & (np.abs(xy[:, 0] - 0.5 * L) < 0.5 * L + BOUNDARY_ROWS * dr)
+    for i, j in sorted(cKDTree(xy).query_pairs(0.75 * dr)):  # where two faces' rows meet
+        if keep[i] and keep[j]:
+            xy[i], keep[j] = 0.5 * (xy[i] + xy[j]), False
+    return xy[keep, 0], xy[keep, 1], row[keep]
+
+
+def _water_points(scene):
+    """(x, y) of the water's particles outside the blocks whose pores hold it, ordered by x, then
+    y: the lattice's cell centres in the open tank under the wave's surface or in a water block.
+    Beside a sloping face they stand between 0 and dr from it, not dr/2 (README, sloping beds)."""
+    s, dr, L, H = scene, scene.numerics.dr, scene.tank.length, scene.tank.height
+    X, Y = np.meshgrid((np.arange(round(L / dr)) + 0.5) * dr, (np.arange(round(H / dr)) + 0.5) * dr, indexing="ij")
+    water = shapely.contains_xy(open_tank(s), X, Y) & _wet(s, X, Y, _wave_elevation(s, X))
+    for b in s.porous:
+        if b.holds_water:  # filled by `_pore_water` instead
+            water &= ~b.contains(X, Y)
+    return X[water], Y[water]
 
 
 def _wave_elevation(scene, X):
@@ -83,17 +134,6 @@ def _wet(scene, X, Y, eta):
     for b in scene.water_blocks:
         water |= b.contains(X, Y)
     return water
-
-
-def _water(scene, X, Y, layers):
-    s = scene
-    inside = (layers == 0) & (X > 0) & (X < s.tank.length) & (Y > 0) & (Y < s.tank.height)
-    for b in s.porous:
-        if b.holds_water:  # filled by `_pore_water` instead
-            inside &= ~b.contains(X, Y)
-    eta = _wave_elevation(s, X)
-    under_wave = Y < s.water.level + eta
-    return _wet(s, X, Y, eta) & inside, under_wave, eta
 
 
 def _pore_water(scene):
@@ -131,6 +171,19 @@ def _initial_velocity(scene, X, Y, eta):
     return np.sqrt(g * (d + a)) * eta / (d + eta), np.zeros_like(eta)
 
 
+def initial_fields(scene, x, y):
+    """(u, v, p) of the water at (x, y) at t = 0: the wave's velocity under its surface outside
+    the porous blocks (zero elsewhere: in water blocks and the pores), the hydrostatic pressure
+    under the still level."""
+    eta = _wave_elevation(scene, x)
+    moving = y < scene.water.level + eta
+    for b in scene.porous:
+        moving &= ~b.contains(x, y)
+    u, v = (np.where(moving, c, 0.0) for c in _initial_velocity(scene, x, y, eta))
+    p = scene.water.density * scene.water.gravity * np.maximum(scene.water.level - y, 0.0)
+    return u, v, p
+
+
 def lattice_mass(rho0, dr, h, kernel):
     """(4) m = ρ0 / Σ_j W_ij, the sum taken over the full initial lattice around a particle.
 
@@ -146,23 +199,17 @@ def lattice_mass(rho0, dr, h, kernel):
 
 def build_particles(scene, h, kernel):
     """Lay out the particles of ``scene``, with the mass (4) and hydrostatic pressure."""
-    X, Y = _lattice(scene)
-    layers = _solid_layers(scene, X, Y)
-    water, under_wave, eta = _water(scene, X, Y, layers)
-    in_porous = np.zeros_like(water)
-    for b in scene.porous:
-        in_porous |= b.contains(X, Y)
-    moving = under_wave & ~in_porous  # the wave's velocity; zero in porous blocks
-    u0, v0 = (np.where(moving, c, 0.0) for c in _initial_velocity(scene, X, Y, eta))
+    X, Y = _water_points(scene)
     x_pores, y_pores = _pore_water(scene)
-    boundary = [((layers == 1), WALL), ((layers == 2) | (layers == 3), DUMMY)]
-    x = np.concatenate([X[water], x_pores] + [X[mask] for mask, _ in boundary])
-    y = np.concatenate([Y[water], y_pores] + [Y[mask] for mask, _ in boundary])
-    kind = np.concatenate([np.full(np.count_nonzero(water) + x_pores.size, FLUID, np.int8)]
-                          + [np.full(np.count_nonzero(mask), k, np.int8) for mask, k in boundary])
-    still = np.zeros(x_pores.size + np.count_nonzero(kind != FLUID))
-    u = np.concatenate([u0[water], still])
-    v = np.concatenate([v0[water], still])
+    xb, yb, row = _boundary_rows(scene)
+    order = np.lexsort((yb, xb, row > 0))  # walls, then dummies, each in the lattice's order
+    xb, yb, kb = xb[order], yb[order], np.where(row[order] == 0, WALL, DUMMY).astype(np.int8)
+    x = np.concatenate([X, x_pores, xb])
+    y = np.concatenate([Y, y_pores, yb])
+    kind = np.concatenate([np.full(X.size + x_pores.size, FLUID, np.int8), kb])
+    u, v, p = np.zeros((3, x.size))
+    fluid = slice(0, X.size + x_pores.size)
+    u[fluid], v[fluid], p[fluid] = initial_fields(scene, x[fluid], y[fluid])
     parent = np.full(x.size, -1, np.int64)
     walls = np.flatnonzero(kind == WALL)
     dummies = np.flatnonzero(kind == DUMMY)
@@ -170,8 +217,6 @@ def build_particles(scene, h, kernel):
         _, nearest = cKDTree(np.column_stack([x[walls], y[walls]])).query(
             np.column_stack([x[dummies], y[dummies]]))
         parent[dummies] = walls[nearest]
-    rho0, g = scene.water.density, scene.water.gravity
-    m = np.full(x.size, lattice_mass(rho0, scene.numerics.dr, h, kernel))
-    p = np.where(kind == FLUID, rho0 * g * np.maximum(scene.water.level - y, 0.0), 0.0)
-    return Particles(x=x, y=y, u=u, v=v, p=p, rho=np.full_like(x, rho0), m=m,
+    m = np.full(x.size, lattice_mass(scene.water.density, scene.numerics.dr, h, kernel))
+    return Particles(x=x, y=y, u=u, v=v, p=p, rho=np.full_like(x, scene.water.density), m=m,
                      kind=kind, parent=parent)

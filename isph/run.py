@@ -14,6 +14,7 @@ from isph.build import build
 from isph.output import Writer
 from isph.porous import particle_volume
 from isph.probes import probe_pressure
+from isph.runup import runup, sloping_faces
 from isph.health import Unstable
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
@@ -73,6 +74,7 @@ def _sample(writer, state):
                             np.arange(rows) < nf, state.h, state.kernel)
     writer.sample(gauges, probes, sample_time=state.t, crest_height=height, crest_x=position,
                   fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()),
+                  runup=runup(sloping_faces(sc), x, y, dr, level),
                   paddle_x=state.paddle.x if state.paddle else np.nan,
                   paddle_force=state.paddle.force(P, dr) if state.paddle else np.nan)
 

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import shapely
+import shapely.validation
 
 from isph.theory import GRIMSHAW_LIMIT, grimshaw_velocity
 
@@ -71,6 +73,62 @@ class Block:
     def contains(self, x, y):
         """Mask of the points (x, y) strictly inside the block."""
         return (x > self.x0) & (x < self.x1) & (y > self.y0) & (y < self.y1)
+
+
+def _without_flat_ends(points):
+    """A bed profile less its flat stretches along the tank's bottom at either end: no solid there."""
+    start, end = 0, len(points)
+    while start + 1 < end and points[start][1] == 0 and points[start + 1][1] == 0:
+        start += 1
+    while end - 1 > start and points[end - 1][1] == 0 and points[end - 2][1] == 0:
+        end -= 1
+    return points[start:end]
+
+
+@dataclass(frozen=True)
+class Solid:
+    """A solid: a rectangle (x0, x1, y0, y1), a closed polygon, or a bed profile (a polyline, x
+    increasing, solid below it down to the tank's bottom). Each is a polygon, `corners`."""
+
+    x0: float = _spec("left edge of a rectangle (m)", 0.0)
+    x1: float = _spec("right edge of a rectangle (m)", 0.0)
+    y0: float = _spec("bottom edge of a rectangle (m)", 0.0)
+    y1: float = _spec("top edge of a rectangle (m)", 0.0)
+    polygon: list = _spec("corners [x, y] of a closed polygon, the last point repeating the first (m)", [],
+                          points=True)
+    bed: list = _spec("points [x, y] of a bed profile, x increasing; solid below it down to y = 0 (m)", [],
+                      points=True)
+
+    @property
+    def form(self):
+        """'polygon', 'bed' or 'rectangle': the keys the solid is given by."""
+        return "polygon" if self.polygon else "bed" if self.bed else "rectangle"
+
+    @property
+    def corners(self):
+        """The polygon's corners, (n, 2), anticlockwise, no point repeated; a rectangle's from its
+        top-left corner (so that its left face is its first)."""
+        if self.form == "rectangle":
+            points = [(self.x0, self.y1), (self.x0, self.y0), (self.x1, self.y0), (self.x1, self.y1)]
+        elif self.form == "polygon":
+            points = self.polygon[:-1]
+        else:
+            bed = _without_flat_ends(self.bed)
+            points = [(bed[0][0], 0.0), *bed, (bed[-1][0], 0.0)]
+        corners = np.array([q for k, q in enumerate(points) if k == 0 or tuple(q) != tuple(points[k - 1])], float)
+        if len(corners) > 1 and tuple(corners[0]) == tuple(corners[-1]):
+            corners = corners[:-1]
+        twice_area = np.sum(corners[:, 0] * np.roll(corners[:, 1], -1) - np.roll(corners[:, 0], -1) * corners[:, 1])
+        return corners if twice_area >= 0 else corners[::-1]
+
+    @property
+    def shape(self):
+        """The solid as a shapely polygon."""
+        return shapely.Polygon(self.corners)
+
+    def contains(self, x, y):
+        """Mask of the points (x, y) strictly inside the solid."""
+        return shapely.contains_xy(self.shape, x, y)
 
 
 @dataclass(frozen=True)
@@ -201,7 +259,7 @@ class Scene:
 
 SECTIONS = {"tank": Tank, "water": Water, "numerics": Numerics, "initial": Initial, "output": Output,
             "interface": Interface, "paddle": Paddle}
-BLOCK_LISTS = {"solids": Block, "water_blocks": Block, "porous": PorousBlock}
+BLOCK_LISTS = {"solids": Solid, "water_blocks": Block, "porous": PorousBlock}
 
 
 def _bounds_text(meta):
@@ -317,8 +375,12 @@ def check_scene(s):
                          "(four particles across the water depth and the tank)")
     _on_the_lattice("tank.length", L, dr)
     _on_the_lattice("water.level", s.water.level, dr)
+    for k, b in enumerate(s.solids):
+        _check_solid(s, k, b)
     for key in ("solids", "water_blocks", "porous"):
         for k, b in enumerate(getattr(s, key)):
+            if key == "solids" and b.form != "rectangle":
+                continue
             if not (0 <= b.x0 < b.x1 <= L and 0 <= b.y0 < b.y1 <= H):
                 raise SceneError(f"{key}[{k}] = ({b.x0}, {b.x1}) x ({b.y0}, {b.y1}) is out of range: "
                                  f"allowed 0 <= x0 < x1 <= {L}, 0 <= y0 < y1 <= {H}")
@@ -391,6 +453,35 @@ def _check_paddle(s):
         return
     if stroke >= L:
         raise SceneError(f"paddle stroke = {stroke:.4g} m is out of range: allowed < tank.length = {L}")
+
+
+def _check_solid(s, k, b):
+    """One form of solid; a polygon closed, with three corners or more, not crossing itself; a bed
+    profile of two points or more, x increasing; either inside the tank."""
+    key, L, H = f"solids[{k}]", s.tank.length, s.tank.height
+    given = [name for name in ("polygon", "bed") if getattr(b, name)]
+    edges = [name for name in ("x0", "x1", "y0", "y1") if getattr(b, name)]
+    if given and (edges or len(given) > 1):
+        raise SceneError(f"{key}.{(given[1:] + edges)[0]}: not used with {key}.{given[0]} (a solid is a rectangle "
+                         "x0, x1, y0, y1, or a polygon, or a bed)")
+    if b.form == "polygon":
+        points = b.polygon
+        if points[0] != points[-1]:
+            raise SceneError(f"{key}.polygon is open: its last point {points[-1]} is not its first {points[0]}")
+        if len(b.corners) < 3:
+            raise SceneError(f"{key}.polygon has {len(b.corners)} corners: allowed 3 or more")
+    elif b.form == "bed":
+        points = b.bed
+        x = [q[0] for q in points]
+        if len(points) < 2 or any(x1 <= x0 for x0, x1 in zip(x, x[1:])):
+            raise SceneError(f"{key}.bed = {points}: allowed two points or more with x increasing")
+    else:
+        return
+    if not all(0 <= qx <= L and 0 <= qy <= H for qx, qy in points):
+        raise SceneError(f"{key}.{b.form} = {points} is out of range: allowed 0 <= x <= {L}, 0 <= y <= {H}")
+    shape = b.shape
+    if not shape.is_valid or shape.area <= 0:
+        raise SceneError(f"{key}.{b.form} crosses itself or has no area ({shapely.validation.explain_validity(shape)})")
 
 
 def _check_porous(s, k, b):

@@ -14,6 +14,12 @@ def solitary_elevation(x, t, a, d, x0, g):
     return a / np.cosh(k * (np.asarray(x) - x0 - solitary_celerity(a, d, g) * t)) ** 2
 
 
+def synolakis_runup(height, depth, cot_beta):
+    """R = 2.831 d √(cot β) (H/d)^(5/4): the highest run-up of a non-breaking solitary wave of
+    height H on depth d up a plane beach of slope 1 : cot β (Synolakis 1987, J. Fluid Mech. 185)."""
+    return 2.831 * depth * np.sqrt(cot_beta) * (height / depth) ** 1.25
+
+
 GRIMSHAW_LIMIT = 0.4  # largest a/d for the third-order wave: there its free surface misses the
 # Bernoulli condition by 10 % of ρ g a, as much as (25) with the consistent velocity at a/d = 0.25
 # (tests/test_theory.py measures both)

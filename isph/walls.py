@@ -1,73 +1,98 @@
 """Solids hold the water back: fluid particles are kept at least dr/4 outside every solid, the
-tank's walls and each of the scene's solid blocks alike.
+tank's walls and each of the scene's solids alike.
 
 Near the free surface wall and fluid particles both carry the surface pressure, and the pressure
 alone does not stop a particle from crossing a wall (README, the numerical method)."""
 
-import dataclasses
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
-
-EXITS = ("left", "right", "bottom", "top")
+import shapely
 
 
 @dataclass(frozen=True)
-class SolidBox:
-    """A solid rectangle (unbounded for the tank's walls) and the faces a particle found in it may
-    leave by: a face against the tank's own walls is no way out."""
+class Faces:
+    """A solid's polygon as its faces, from corner a to corner b, with the outward normal and
+    whether a particle found inside may leave by it: a face along the tank's own walls is no way
+    out."""
 
-    x0: float
-    x1: float
-    y0: float
-    y1: float
-    exits: tuple  # of EXITS
+    shape: object  # shapely polygon
+    a: np.ndarray  # (n, 2)
+    b: np.ndarray
+    normal: np.ndarray
+    exit: np.ndarray  # (n,) bool
 
+    @classmethod
+    def of(cls, solid, length):
+        """The faces of ``solid`` (its anticlockwise `corners`) in a tank of ``length``."""
+        a = solid.corners
+        b = np.roll(a, -1, axis=0)
+        along = b - a
+        normal = np.column_stack([along[:, 1], -along[:, 0]]) / np.hypot(*along.T)[:, None]
+        on_tank = ((a[:, 0] == 0) & (b[:, 0] == 0)) | ((a[:, 0] == length) & (b[:, 0] == length)) | (
+            (a[:, 1] == 0) & (b[:, 1] == 0))
+        return cls(solid.shape, a, b, normal, ~on_tank)
 
-def solid_boxes(scene):
-    """The tank's left, right and bottom walls, then ``scene.solids``."""
-    L, inf = scene.tank.length, math.inf
-    boxes = [SolidBox(-inf, 0.0, -inf, inf, ("right",)),  # left wall
-             SolidBox(L, inf, -inf, inf, ("left",)),  # right wall
-             SolidBox(-inf, inf, -inf, 0.0, ("top",))]  # bottom
-    for b in scene.solids:
-        exits = tuple(face for face, closed in zip(EXITS, (b.x0 <= 0, b.x1 >= L, b.y0 <= 0, False))
-                      if not closed)
-        boxes.append(SolidBox(b.x0, b.x1, b.y0, b.y1, exits))
-    return boxes
+    def hold(self, x, y, u, v, gap):
+        """Move the particles inside or closer than ``gap`` to the solid to ``gap`` outside its
+        nearest exit face (or corner), and remove their velocity into it; a mask of those held."""
+        lo, hi = np.minimum(self.a, self.b).min(axis=0) - gap, np.maximum(self.a, self.b).max(axis=0) + gap
+        i = np.flatnonzero((x > lo[0]) & (x < hi[0]) & (y > lo[1]) & (y < hi[1]))
+        held = np.zeros(x.size, bool)
+        if not i.size:
+            return held
+        p = np.column_stack([x[i], y[i]])[:, None, :]
+        along = self.b - self.a
+        t = np.clip(np.sum((p - self.a) * along, axis=2) / np.sum(along * along, axis=1), 0.0, 1.0)
+        nearest = self.a + t[:, :, None] * along  # the nearest point of each face
+        distance = np.where(self.exit, np.linalg.norm(p - nearest, axis=2), np.inf)
+        k = np.argmin(distance, axis=1)
+        rows = np.arange(i.size)
+        q, dk = nearest[rows, k], distance[rows, k]
+        inside = shapely.contains_xy(self.shape, x[i], y[i]) | (dk == 0)
+        hold = inside | (dk < gap)
+        i, q, dk, k, inside = i[hold], q[hold], dk[hold], k[hold], inside[hold]
+        direction = np.where(inside[:, None], self.normal[k],
+                             (np.column_stack([x[i], y[i]]) - q) / np.where(inside, 1.0, dk)[:, None])
+        x[i], y[i] = (q + gap * direction).T
+        into = np.minimum(u[i] * direction[:, 0] + v[i] * direction[:, 1], 0.0)
+        u[i] -= into * direction[:, 0]
+        v[i] -= into * direction[:, 1]
+        held[i] = True
+        return held
 
 
 @dataclass
 class WallContact:
-    boxes: list = field(default_factory=list)  # `solid_boxes` of the scene
+    length: float  # the tank's walls are x = left, x = length and y = 0
+    solids: list = field(default_factory=list)  # `Faces` of scene.solids
+    left: float = 0.0  # the left wall's face: a paddle's where there is one
     held: int = 0  # fluid particles held back in the latest step (written to the output)
+
+    @classmethod
+    def of(cls, scene):
+        return cls(scene.tank.length, [Faces.of(b, scene.tank.length) for b in scene.solids])
 
 
 def move_left_wall(contact, x):
-    """The tank's left wall (the first of `solid_boxes`) with its face at x: a paddle's."""
-    contact.boxes[0] = dataclasses.replace(contact.boxes[0], x1=x)
+    """The tank's left wall with its face at x: a paddle's."""
+    contact.left = x
 
 
 def wall_contact(s):
     """Move each fluid particle closer than dr/4 to a solid, or inside it, to dr/4 outside the
-    nearest face it may leave by, and remove its velocity into that face."""
-    P, nf = s.particles, s.n_fluid
+    nearest face it may leave by, and remove its velocity into that face: the tank's walls
+    first, then the scene's solids."""
+    P, nf, contact = s.particles, s.n_fluid, s.walls
     gap = 0.25 * s.scene.numerics.dr
     x, y, u, v = P.x[:nf], P.y[:nf], P.u[:nf], P.v[:nf]
     held = np.zeros(nf, bool)
-    for box in s.walls.boxes:
-        x0, x1, y0, y1 = box.x0 - gap, box.x1 + gap, box.y0 - gap, box.y1 + gap
-        i = np.flatnonzero((x > x0) & (x < x1) & (y > y0) & (y < y1))
-        if not i.size:
-            continue
-        depth = np.column_stack([x[i] - x0, x1 - x[i], y[i] - y0, y1 - y[i]])
-        depth[:, [face not in box.exits for face in EXITS]] = np.inf
-        face = np.argmin(depth, axis=1)
-        for k, (coordinate, speed, edge, outward) in enumerate(((x, u, x0, -1), (x, u, x1, 1),
-                                                                (y, v, y0, -1), (y, v, y1, 1))):
-            j = i[face == k]
-            coordinate[j] = edge
-            speed[j] = np.maximum(speed[j], 0.0) if outward > 0 else np.minimum(speed[j], 0.0)
-        held[i] = True
-    s.walls.held = int(np.count_nonzero(held))
+    for coordinate, speed, edge, outward in ((x, u, contact.left + gap, 1), (x, u, contact.length - gap, -1),
+                                             (y, v, gap, 1)):
+        j = np.flatnonzero(outward * coordinate < outward * edge)
+        coordinate[j] = edge
+        speed[j] = np.maximum(speed[j], 0.0) if outward > 0 else np.minimum(speed[j], 0.0)
+        held[j] = True
+    for faces in contact.solids:
+        held |= faces.hold(x, y, u, v, gap)
+    contact.held = int(np.count_nonzero(held))

@@ -24,6 +24,8 @@ STAGES = {  # (scene, overrides): the stage names of its step, in order
         POROUS[:POROUS.index("corrected_corrector") + 1] + ["shifting"] + POROUS[POROUS.index("wall_contact"):],
     ("still_tank", ()): RIGID,
     ("dam_break", ()): RIGID,
+    ("runup", ()): RIGID,
+    ("still_beach", ()): RIGID,
     ("paddle_solitary", ()): RIGID[:RIGID.index("drift") + 1] + ["move_paddle"] + RIGID[RIGID.index("drift") + 1:],
     ("solitary_porous", ()): POROUS,
     ("dam_break_porous", ()): POROUS,

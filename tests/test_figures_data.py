@@ -362,3 +362,32 @@ def test_paddle_page():
     ratio = np.array(v["height"]) / sc.paddle.height
     assert np.allclose(ratio, v["height_ratio"]) and v["height_error_percent_max"] == pytest.approx(
         100 * np.max(np.abs(ratio - 1)))
+
+
+def test_runup_page():
+    """The run-up page: a row per run-up run (both heights), each complete, its greatest run-up
+    the greatest finite sample of the run's series, Synolakis's law recomputed from the scene's
+    H/d and its beach's slope, and the error from the two; the still beach's speeds finite and its
+    still run-up within a spacing of 0 (the top of the still water's cells)."""
+    from isph.runup import sloping_faces
+    from isph.theory import synolakis_runup
+
+    rows = table("runup")
+    assert {float(r["height_over_depth"]) for r in rows} == {0.02, 0.04}
+    for r in rows:
+        assert r["status"] == "complete"
+        ds = open_result(RESULTS / "runs" / f"{r['run']}.nc")
+        sc = ds.attrs["scene"]
+        assert ds["runup"].attrs["units"] == "m" and float(r["dr"]) == sc.numerics.dr
+        a, b = sloping_faces(sc)
+        run, rise = np.abs(b[0] - a[0])
+        assert float(r["cot_beta"]) == pytest.approx(19.85, rel=1e-3) and run / rise == pytest.approx(float(r["cot_beta"]))
+        d, H = sc.wave_depth, sc.initial.amplitude
+        assert float(r["runup_over_depth"]) == pytest.approx(np.nanmax(ds["runup"].values) / d)
+        assert float(r["law_over_depth"]) == pytest.approx(synolakis_runup(H, d, run / rise) / d)
+        assert float(r["runup_error_percent"]) == pytest.approx(
+            100 * (float(r["runup_over_depth"]) / float(r["law_over_depth"]) - 1))
+    beach = open_result(RESULTS / "runs" / "still_beach.nc")
+    assert beach.attrs["status"] == "complete" and np.all(np.isfinite(beach["max_speed"].values))
+    assert beach["runup"].values[0] == pytest.approx(0.0, abs=1e-12)
+    assert np.nanmax(np.abs(beach["runup"].values)) < beach.attrs["scene"].numerics.dr

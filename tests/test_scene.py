@@ -100,7 +100,9 @@ def test_overrides_and_defaults_resolve(scenes):
 
 @pytest.mark.parametrize("scene, override", [("solitary_rigid", o) for o in (
     "numerics.dr=0", "initial.amplitude=0.2", "numerics.bogus=1", "numerics.dt=0.05", "numerics.t_end=-1")]
-    + [("porous_dam_break", o) for o in ("porous.alpha=0", "porous.x1=1.0", "porous.permeability=1e-8")])
+    + [("porous_dam_break", o) for o in ("porous.alpha=0", "porous.x1=1.0", "porous.permeability=1e-8")]
+    + [("runup", o) for o in ("solids.bed=[[6.0, 0.0], [5.0, 0.3]]", "solids.bed=[[6.0, 0.0], [13.0, 0.3]]",
+                              "solids.polygon=[[6.0, 0.0], [7.0, 0.0], [7.0, 0.1]]")])
 def test_cli_exits_2_and_writes_nothing(tmp_path, scenes, scene, override):
     out = tmp_path / "x.nc"
     proc = run_cli(scenes / f"{scene}.toml", out, override)

@@ -64,3 +64,44 @@ def test_the_health_check_names_the_solid_a_particle_entered():
     place(state, [(0.25, 0.03)], [(0.0, 0.0)])
     with pytest.raises(Unstable, match=r"particle 0 at \(0\.2500, 0\.0300\) m is inside solids\[0\]"):
         health_check(state)
+
+
+def tank_with_a_beach_and_a_triangle():
+    """The tank of `tank_with_a_block` with a 1:4 beach from x = 0.3 m and a triangle on the bed."""
+    state, _ = build(parse_scene({"tank": {"length": 0.6, "height": 0.3}, "water": {"level": 0.1},
+                                  "solids": [{"bed": [[0.3, 0.0], [0.6, 0.075]]},
+                                             {"polygon": [[0.1, 0.0], [0.2, 0.0], [0.15, 0.04], [0.1, 0.0]]}],
+                                  "numerics": {"dr": DR, "t_end": 0.1}}))
+    return state
+
+
+SLOPE_NORMAL = np.array([-0.25, 1.0]) / np.hypot(0.25, 1.0)  # out of the 1:4 beach, into the water
+
+
+@pytest.mark.parametrize("depth", [0.001, -0.5 * GAP])  # inside the beach; in the gap above it
+def test_a_particle_at_a_sloping_face_is_held_a_gap_off_it_along_its_normal(depth):
+    state = tank_with_a_beach_and_a_triangle()
+    foot = np.array([0.5, 0.05])  # on the face
+    point, velocity = foot - depth * SLOPE_NORMAL, np.array([0.3, -0.4])
+    (i,) = place(state, [point], [velocity])
+    wall_contact(state)
+    P = state.particles
+    assert (P.x[i], P.y[i]) == pytest.approx(tuple(foot + GAP * SLOPE_NORMAL), abs=1e-12)
+    into = min(velocity @ SLOPE_NORMAL, 0.0)
+    assert (P.u[i], P.v[i]) == pytest.approx(tuple(velocity - into * SLOPE_NORMAL), abs=1e-12)
+    assert P.u[i] * SLOPE_NORMAL[0] + P.v[i] * SLOPE_NORMAL[1] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_particle_near_a_polygons_corner_is_held_a_gap_from_the_corner():
+    state = tank_with_a_beach_and_a_triangle()
+    (i,) = place(state, [(0.15, 0.04 + 0.5 * GAP)], [(0.1, -0.3)])  # above the triangle's apex, moving down
+    wall_contact(state)
+    P = state.particles
+    assert (P.x[i], P.y[i], P.u[i], P.v[i]) == pytest.approx((0.15, 0.04 + GAP, 0.1, 0.0), abs=1e-12)
+
+
+def test_the_health_check_names_the_polygon_a_particle_entered():
+    state = tank_with_a_beach_and_a_triangle()
+    place(state, [(0.15, 0.01)], [(0.0, 0.0)])
+    with pytest.raises(Unstable, match=r"is inside solids\[1\]"):
+        health_check(state)

@@ -4,7 +4,8 @@ import json
 
 from isph.analysis import (against_measured_front, against_measured_surface, inside_solids, open_result,
                            paddle_validation, porous_validation, read_measured_front, read_measured_surface,
-                           rigid_validation, submerged_surface, water_level, water_volume_change)
+                           rigid_validation, runup_validation, submerged_surface, water_level, water_volume_change)
+from isph.runup import sloping_faces
 
 COMPARISONS = {"measured_surface": (read_measured_surface, against_measured_surface),  # kind of measurement:
                "measured_front": (read_measured_front, against_measured_front)}  # its reader and comparison
@@ -30,7 +31,9 @@ def summarise(path, rigid_path=None, measured_path=None, measurement=None):
         out[measurement] = compare(ds, read(measured_path))
     if at["status"] == "complete" and sc.paddle.motion == "goring":
         out["paddle"] = paddle_validation(ds)
-    if at["status"] == "complete" and sc.initial.kind == "solitary":
+    if at["status"] == "complete" and sc.initial.kind == "solitary" and len(sloping_faces(sc)[0]):
+        out["runup"] = runup_validation(ds)
+    elif at["status"] == "complete" and sc.initial.kind == "solitary":
         out["rigid"] = rigid_validation(ds)
         if sc.porous:
             out["porous"] = porous_validation(ds, open_result(rigid_path) if rigid_path else None)

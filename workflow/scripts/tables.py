@@ -1,5 +1,6 @@
 """Sweep tables from the per-run summaries: the interface layer (B, model), and dr, the solver
 tolerance and the time step's C with run time (the dam break's front against the measured one);
+the run-up against Synolakis's law;
 the convergence sweeps with each run's errors, and from them the observed orders and the
 Richardson limits (`isph.convergence`)."""
 
@@ -39,6 +40,18 @@ def _row(name, summary):
             "celerity_error_percent": summary.get("rigid", {}).get("celerity_error_percent"),
             "wall_seconds": summary["wall_seconds"], "particles": summary["particles"],
             "particle_steps": summary["particle_steps"]}
+
+
+def _runup_row(name, summary):
+    """A run-up run: its wave and spacing, and its greatest run-up against Synolakis's law."""
+    sc, runup = summary["scene"], summary.get("runup", {})
+    height, depth, dr = sc["initial"]["amplitude"], sc["water"]["level"], sc["numerics"]["dr"]
+    return {"run": name, "dr": dr, "height_over_depth": height / depth, "height_over_dr": height / dr,
+            "cot_beta": runup.get("cot_beta"), "status": summary["status"],
+            "runup_over_depth": runup.get("runup_over_depth"), "law_over_depth": runup.get("law_over_depth"),
+            "runup_error_percent": runup.get("error_percent"), "runup_over_dr": runup.get("runup_over_dr"),
+            "time": runup.get("time"),
+            "wall_seconds": summary["wall_seconds"], "particles": summary["particles"], "steps": summary["steps"]}
 
 
 def _ratio(summary):
@@ -139,6 +152,9 @@ def main(tables, out):
             rows = [_convergence_row(n, _load(n)) for n in names]
             write(out[table], rows)
             write(out["orders"], _orders(rows))
+        elif table == "runup":
+            write(out[table], sorted((_runup_row(n, _load(n)) for n in names),
+                                     key=lambda r: (r["height_over_depth"], -r["dr"])))
         elif table == "courant":
             write(out[table], _courant_bars([_row(n, _load(n)) for n in names]))
         else:
