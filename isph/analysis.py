@@ -307,7 +307,12 @@ def describe(path):
              f"({at.get('courant_violations', '?')} steps above (21))"]
     if at["status"] == "failed":
         lines.append(f"  failure: {at.get('failure')}")
-    if at["scene"].initial.kind == "solitary" and ds["sample_time"].values.max() >= VALIDATION_WINDOW[1] - 1e-6:
+    if at["scene"].initial.kind == "solitary" and len(sloping_faces(at["scene"])[0]):
+        v = runup_validation(ds)
+        lines.append(f"  run-up R/d {v['runup_over_depth']:.4f} at t = {v['time']:.2f} s against Synolakis's "
+                     f"{v['law_over_depth']:.4f} ({v['error_percent']:+.1f} %)")
+    elif at["scene"].output.crest and at["scene"].initial.kind == "solitary" and (
+            ds["sample_time"].values.max() >= VALIDATION_WINDOW[1] - 1e-6):
         v = rigid_validation(ds)
         reference = "(25)" if at["scene"].initial.theory == "paper" else "the third-order wave"
         lines.append(f"  against {reference}: celerity {v['celerity']:.4f} m/s vs {v['celerity_theory']:.4f} "
