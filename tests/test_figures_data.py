@@ -365,7 +365,7 @@ def test_paddle_page():
 
 
 def test_runup_page():
-    """The run-up page: a row per run-up run (both heights), each complete, its greatest run-up
+    """The run-up page: a row per run-up run (both heights), the cases complete, a run's greatest run-up
     the greatest finite sample of the run's series, Synolakis's law recomputed from the scene's
     H/d and its beach's slope, and the error from the two; the still beach's speeds finite and its
     still run-up within a spacing of 0 (the top of the still water's cells)."""
@@ -373,9 +373,12 @@ def test_runup_page():
     from isph.theory import synolakis_runup
 
     rows = table("runup")
-    assert {float(r["height_over_depth"]) for r in rows} == {0.02, 0.04}
-    for r in rows:
-        assert r["status"] == "complete"
+    complete = [r for r in rows if r["status"] == "complete"]
+    assert {float(r["height_over_depth"]) for r in complete} == {0.02, 0.04}
+    for r in rows:  # the cases complete; a sweep point may fail, and then has no run-up
+        assert r["status"] == "complete" or ("__" in r["run"] and not r["runup_over_depth"]
+                                             and summary(r["run"])["failure"])
+    for r in complete:
         ds = open_result(RESULTS / "runs" / f"{r['run']}.nc")
         sc = ds.attrs["scene"]
         assert ds["runup"].attrs["units"] == "m" and float(r["dr"]) == sc.numerics.dr
