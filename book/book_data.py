@@ -55,7 +55,7 @@ HEADERS = {  # column: header with its units
     "keeps_bar": "keeps its bar", "gauge": "gauge x (m)", "arrival": "crest arrival (s)",
     "height_ratio": "crest / H", "height_over_depth": "H / d", "height_over_dr": "H / dr", "cot_beta": "cot β",
     "runup_over_depth": "R / d", "law_over_depth": "R / d, Synolakis", "runup_error_percent": "R against the law (%)",
-    "runup_over_dr": "R / dr", "initial_condition_ratio": "crest / a, wave from (25)-(26)", "richardson_order": "p of the extrapolation (the exact case's)",
+    "runup_over_dr": "R / dr", "peak_over_depth": "greatest sample / d", "peak_error_percent": "greatest sample against the law (%)", "initial_condition_ratio": "crest / a, wave from (25)-(26)", "richardson_order": "p of the extrapolation (the exact case's)",
 }
 
 

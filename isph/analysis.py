@@ -210,19 +210,32 @@ def paddle_validation(ds):
             "celerity_error_percent": 100 * (celerity / expected - 1)}
 
 
+RUNUP_WINDOW = 0.1  # s: the running median of the run-up series over this span, which a particle
+# hopping alone up the dry slope for a few samples does not move (the run-up page draws both)
+
+
+def running_median(t, values, window):
+    """The median of ``values`` over the samples within ±window/2 of each sample time."""
+    return np.array([np.nanmedian(values[np.abs(t - tk) <= 0.5 * window + 1e-9]) for tk in t])
+
+
 def runup_validation(ds):
     """The run-up (`isph.runup`) against Synolakis's law (`isph.theory.synolakis_runup`): the
-    greatest sampled R of the run, for the wave's H/d on the slope 1 : cot β of the beach's face."""
+    greatest of its running median over RUNUP_WINDOW (held to the law), and its greatest sample,
+    for the wave's H/d on the slope 1 : cot β of the beach's face."""
     sc = ds.attrs["scene"]
     a, b = sloping_faces(sc)
     run, rise = np.abs(b[0] - a[0])
     depth, height = sc.wave_depth, sc.initial.amplitude
     runup, t = ds["runup"].values, ds["sample_time"].values
-    k = int(np.nanargmax(runup))
+    smooth = running_median(t, runup, RUNUP_WINDOW)
+    k, peak = int(np.nanargmax(smooth)), float(np.nanmax(runup))
     law = float(synolakis_runup(height, depth, run / rise))
-    return {"height_over_depth": height / depth, "cot_beta": float(run / rise), "runup": float(runup[k]),
-            "runup_over_depth": float(runup[k] / depth), "time": float(t[k]), "law_over_depth": law / depth,
-            "runup_over_dr": float(runup[k] / sc.numerics.dr), "error_percent": float(100 * (runup[k] / law - 1))}
+    return {"height_over_depth": height / depth, "cot_beta": float(run / rise), "runup": float(smooth[k]),
+            "runup_over_depth": float(smooth[k] / depth), "time": float(t[k]), "law_over_depth": law / depth,
+            "runup_over_dr": float(smooth[k] / sc.numerics.dr), "error_percent": float(100 * (smooth[k] / law - 1)),
+            "peak_over_depth": peak / depth, "peak_error_percent": float(100 * (peak / law - 1)),
+            "window": RUNUP_WINDOW}
 
 
 def crest_history(ds, window=VALIDATION_WINDOW):

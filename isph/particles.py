@@ -51,7 +51,7 @@ class Particles:
         return int(np.count_nonzero(self.kind != DUMMY))
 
 
-BOUNDARY_ROWS = 3  # one row of wall particles, two of dummies: the kernel's reach, 2h ≤ 2.6 dr
+BOUNDARY_ROWS = 3  # one row of wall particles, two of dummies (the paper's)
 
 
 def open_tank(scene):

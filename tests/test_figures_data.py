@@ -368,7 +368,9 @@ def test_runup_page():
     """The run-up page: a row per run-up run (both heights), the cases complete, a run's greatest run-up
     the greatest finite sample of the run's series, Synolakis's law recomputed from the scene's
     H/d and its beach's slope, and the error from the two; the still beach's speeds finite and its
-    still run-up within a spacing of 0 (the top of the still water's cells)."""
+    still run-up within a spacing of 0 (the top of the still water's cells). R is the greatest of
+    the series' running median over RUNUP_WINDOW, never above its greatest sample."""
+    from isph.analysis import RUNUP_WINDOW
     from isph.runup import sloping_faces
     from isph.theory import synolakis_runup
 
@@ -386,7 +388,11 @@ def test_runup_page():
         run, rise = np.abs(b[0] - a[0])
         assert float(r["cot_beta"]) == pytest.approx(19.85, rel=1e-3) and run / rise == pytest.approx(float(r["cot_beta"]))
         d, H = sc.wave_depth, sc.initial.amplitude
-        assert float(r["runup_over_depth"]) == pytest.approx(np.nanmax(ds["runup"].values) / d)
+        t, runup = ds["sample_time"].values, ds["runup"].values
+        median = [np.nanmedian(runup[np.abs(t - tk) <= 0.5 * RUNUP_WINDOW + 1e-9]) for tk in t]
+        assert float(r["runup_over_depth"]) == pytest.approx(np.nanmax(median) / d)
+        assert float(r["peak_over_depth"]) == pytest.approx(np.nanmax(runup) / d)
+        assert float(r["peak_over_depth"]) >= float(r["runup_over_depth"])
         assert float(r["law_over_depth"]) == pytest.approx(synolakis_runup(H, d, run / rise) / d)
         assert float(r["runup_error_percent"]) == pytest.approx(
             100 * (float(r["runup_over_depth"]) / float(r["law_over_depth"]) - 1))

@@ -50,6 +50,7 @@ def _runup_row(name, summary):
             "cot_beta": runup.get("cot_beta"), "status": summary["status"],
             "runup_over_depth": runup.get("runup_over_depth"), "law_over_depth": runup.get("law_over_depth"),
             "runup_error_percent": runup.get("error_percent"), "runup_over_dr": runup.get("runup_over_dr"),
+            "peak_over_depth": runup.get("peak_over_depth"), "peak_error_percent": runup.get("peak_error_percent"),
             "time": runup.get("time"),
             "wall_seconds": summary["wall_seconds"], "particles": summary["particles"], "steps": summary["steps"]}
 
