@@ -9,7 +9,7 @@ import xarray as xr
 from isph.kernels import KERNELS, kernel_value
 from isph.porous import block_permeability, particle_volume
 from isph.scene import Scene, read_table
-from isph.runup import sloping_faces
+from isph.runup import has_sloping_face, sloping_faces
 from isph.surface import fit_crest, surface_height
 from isph.theory import (SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height,
                          solitary_celerity, synolakis_runup)
@@ -219,6 +219,12 @@ def running_median(t, values, window):
     return np.array([np.nanmedian(values[np.abs(t - tk) <= 0.5 * window + 1e-9]) for tk in t])
 
 
+def runs_up(scene):
+    """Whether the scene's wave runs up a beach: a solitary wave and a sloping face, whose check is
+    the run-up (`runup_validation`), not the crest over a flat bed."""
+    return scene.initial.kind == "solitary" and has_sloping_face(scene)
+
+
 def runup_validation(ds):
     """The run-up (`isph.runup`) against Synolakis's law (`isph.theory.synolakis_runup`): the
     greatest of its running median over RUNUP_WINDOW (held to the law), and its greatest sample,
@@ -320,7 +326,7 @@ def describe(path):
              f"({at.get('courant_violations', '?')} steps above (21))"]
     if at["status"] == "failed":
         lines.append(f"  failure: {at.get('failure')}")
-    if at["scene"].initial.kind == "solitary" and len(sloping_faces(at["scene"])[0]):
+    if runs_up(at["scene"]):
         v = runup_validation(ds)
         lines.append(f"  run-up R/d {v['runup_over_depth']:.4f} at t = {v['time']:.2f} s against Synolakis's "
                      f"{v['law_over_depth']:.4f} ({v['error_percent']:+.1f} %)")

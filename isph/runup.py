@@ -3,6 +3,8 @@ above the still-water level (Synolakis 1987: R, the shoreline's highest elevatio
 
 import numpy as np
 
+from isph.walls import nearest_points
+
 REACH = 1.5  # / dr: a fluid particle this close to a sloping face wets it (its centre stands dr/2
 # off a face the water covers, `isph.particles`; the wall contact keeps it dr/4 off at least)
 
@@ -11,12 +13,16 @@ def sloping_faces(scene):
     """(a, b), corners (n, 2) each, of the solids' faces that are neither horizontal nor vertical."""
     a, b = [], []
     for solid in scene.solids:
-        corners = solid.corners
-        after = np.roll(corners, -1, axis=0)
-        slope = (corners[:, 0] != after[:, 0]) & (corners[:, 1] != after[:, 1])
-        a.append(corners[slope])
-        b.append(after[slope])
+        start, end = solid.faces
+        slope = (start[:, 0] != end[:, 0]) & (start[:, 1] != end[:, 1])
+        a.append(start[slope])
+        b.append(end[slope])
     return (np.concatenate(a), np.concatenate(b)) if a else (np.zeros((0, 2)), np.zeros((0, 2)))
+
+
+def has_sloping_face(scene):
+    """Whether a solid of the scene has a face neither horizontal nor vertical."""
+    return len(sloping_faces(scene)[0]) > 0
 
 
 def runup(faces, x, y, dr, level):
@@ -24,15 +30,9 @@ def runup(faces, x, y, dr, level):
     face, the top of the cell it stands for (0 at rest: the top row's centres are dr/2 under the
     still level); NaN without sloping faces or with none wet."""
     a, b = faces
-    best = -np.inf
-    for ak, bk in zip(a, b):
-        lo, hi = np.minimum(ak, bk) - REACH * dr, np.maximum(ak, bk) + REACH * dr
-        i = np.flatnonzero((x > lo[0]) & (x < hi[0]) & (y > lo[1]) & (y < hi[1]))
-        if not i.size:
-            continue
-        p, along = np.column_stack([x[i], y[i]]), bk - ak
-        t = np.clip((p - ak) @ along / (along @ along), 0.0, 1.0)
-        near = np.hypot(*(p - ak - t[:, None] * along).T) < REACH * dr
-        if near.any():
-            best = max(best, float(y[i][near].max()))
-    return best + 0.5 * dr - level if np.isfinite(best) else np.nan
+    if not len(a):
+        return np.nan
+    lo, hi = np.minimum(a, b).min(axis=0) - REACH * dr, np.maximum(a, b).max(axis=0) + REACH * dr
+    i = np.flatnonzero((x > lo[0]) & (x < hi[0]) & (y > lo[1]) & (y < hi[1]))
+    wet = i[np.min(nearest_points(np.column_stack([x[i], y[i]]), a, b)[1], axis=1) < REACH * dr] if i.size else i
+    return float(y[wet].max()) + 0.5 * dr - level if wet.size else np.nan

@@ -6,6 +6,7 @@ checks and the error messages use. Unknown keys, wrong types and values out of r
 """
 
 import dataclasses
+import functools
 import json
 import math
 import tomllib
@@ -122,8 +123,14 @@ class Solid:
         return corners if twice_area >= 0 else corners[::-1]
 
     @property
+    def faces(self):
+        """(a, b): each face from corner a to corner b, (n, 2) each, anticlockwise."""
+        corners = self.corners
+        return corners, np.roll(corners, -1, axis=0)
+
+    @functools.cached_property
     def shape(self):
-        """The solid as a shapely polygon."""
+        """The solid as a shapely polygon, made once: the health check asks it every step."""
         return shapely.Polygon(self.corners)
 
     def contains(self, x, y):

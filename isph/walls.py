@@ -10,6 +10,15 @@ import numpy as np
 import shapely
 
 
+def nearest_points(p, a, b):
+    """For points p, (m, 2), and segments from a to b, (n, 2) each: the nearest point of each
+    segment to each point, (m, n, 2), and its distance, (m, n)."""
+    along = b - a
+    t = np.clip(np.sum((p[:, None, :] - a) * along, axis=2) / np.sum(along * along, axis=1), 0.0, 1.0)
+    nearest = a + t[:, :, None] * along
+    return nearest, np.linalg.norm(p[:, None, :] - nearest, axis=2)
+
+
 @dataclass(frozen=True)
 class Faces:
     """A solid's polygon as its faces, from corner a to corner b, with the outward normal and
@@ -25,8 +34,7 @@ class Faces:
     @classmethod
     def of(cls, solid, length):
         """The faces of ``solid`` (its anticlockwise `corners`) in a tank of ``length``."""
-        a = solid.corners
-        b = np.roll(a, -1, axis=0)
+        a, b = solid.faces
         along = b - a
         normal = np.column_stack([along[:, 1], -along[:, 0]]) / np.hypot(*along.T)[:, None]
         on_tank = ((a[:, 0] == 0) & (b[:, 0] == 0)) | ((a[:, 0] == length) & (b[:, 0] == length)) | (
@@ -41,11 +49,8 @@ class Faces:
         held = np.zeros(x.size, bool)
         if not i.size:
             return held
-        p = np.column_stack([x[i], y[i]])[:, None, :]
-        along = self.b - self.a
-        t = np.clip(np.sum((p - self.a) * along, axis=2) / np.sum(along * along, axis=1), 0.0, 1.0)
-        nearest = self.a + t[:, :, None] * along  # the nearest point of each face
-        distance = np.where(self.exit, np.linalg.norm(p - nearest, axis=2), np.inf)
+        nearest, distance = nearest_points(np.column_stack([x[i], y[i]]), self.a, self.b)
+        distance[:, ~self.exit] = np.inf
         k = np.argmin(distance, axis=1)
         rows = np.arange(i.size)
         q, dk = nearest[rows, k], distance[rows, k]

@@ -21,12 +21,6 @@ def particles(solids):
     return scene, build_particles(scene, scene.numerics.h, KERNELS[scene.numerics.kernel])
 
 
-def distance_to_segment(x, y, a, b):
-    p, a, b = np.column_stack([x, y]), np.asarray(a, float), np.asarray(b, float)
-    t = np.clip((p - a) @ (b - a) / ((b - a) @ (b - a)), 0.0, 1.0)
-    return np.hypot(*(p - a - t[:, None] * (b - a)).T)
-
-
 def test_a_rectangle_given_as_a_polygon_of_four_corners_lays_the_same_particles_bit_for_bit(scenes):
     rectangle = load_scene(scenes / "dam_break_obstacle.toml")
     b = rectangle.solids[0]

@@ -4,8 +4,8 @@ import json
 
 from isph.analysis import (against_measured_front, against_measured_surface, inside_solids, open_result,
                            paddle_validation, porous_validation, read_measured_front, read_measured_surface,
-                           rigid_validation, runup_validation, submerged_surface, water_level, water_volume_change)
-from isph.runup import sloping_faces
+                           rigid_validation, runs_up, runup_validation, submerged_surface, water_level,
+                           water_volume_change)
 
 COMPARISONS = {"measured_surface": (read_measured_surface, against_measured_surface),  # kind of measurement:
                "measured_front": (read_measured_front, against_measured_front)}  # its reader and comparison
@@ -31,7 +31,7 @@ def summarise(path, rigid_path=None, measured_path=None, measurement=None):
         out[measurement] = compare(ds, read(measured_path))
     if at["status"] == "complete" and sc.paddle.motion == "goring":
         out["paddle"] = paddle_validation(ds)
-    if at["status"] == "complete" and sc.initial.kind == "solitary" and len(sloping_faces(sc)[0]):
+    if at["status"] == "complete" and runs_up(sc):
         out["runup"] = runup_validation(ds)
     elif at["status"] == "complete" and sc.initial.kind == "solitary":
         out["rigid"] = rigid_validation(ds)

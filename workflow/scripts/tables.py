@@ -45,7 +45,8 @@ def _row(name, summary):
 def _runup_row(name, summary):
     """A run-up run: its wave and spacing, and its greatest run-up against Synolakis's law."""
     sc, runup = summary["scene"], summary.get("runup", {})
-    height, depth, dr = sc["initial"]["amplitude"], sc["water"]["level"], sc["numerics"]["dr"]
+    height, dr = sc["initial"]["amplitude"], sc["numerics"]["dr"]
+    depth = sc["initial"]["depth"] or sc["water"]["level"]  # `Scene.wave_depth`
     return {"run": name, "dr": dr, "height_over_depth": height / depth, "height_over_dr": height / dr,
             "cot_beta": runup.get("cot_beta"), "status": summary["status"],
             "runup_over_depth": runup.get("runup_over_depth"), "law_over_depth": runup.get("law_over_depth"),
