@@ -55,10 +55,13 @@ def density_and_surface(s):
       support is full, and a ρ* below β ρ0 there is the particles' disorder inside the water, not
       a surface; with V_j = m_j/ρ_j a droplet of a few particles would count as full;
     - also where ∇·r* < ``numerics.surface_divergence``, with V_j = m_j/ρ_j (Lind et al. 2012):
-      two particles pressed together at the surface raise each other's ρ* above β ρ0.
+      two particles pressed together at the surface raise each other's ρ* above β ρ0; but not in
+      a clump, ρ* ≥ ρ0 + m W(0), denser than a particle at rest with another on top of it (which
+      such a pair never is): a clump at the surface pressure has nothing to push it apart.
     The reasons and the lattice values of the thresholds are in the README (the numerical method)."""
     P, numerics, nf, pairs = s.particles, s.scene.numerics, s.n_fluid, s.neighbours.pairs
-    operators.density(s.n_rows, P.m, kernel_value(s.kernel, 0.0, s.h), pairs.ptr, pairs.nbr, pairs.w, P.rho)
+    w0 = kernel_value(s.kernel, 0.0, s.h)
+    operators.density(s.n_rows, P.m, w0, pairs.ptr, pairs.nbr, pairs.w, P.rho)
     s.surface[:] = P.rho < numerics.beta * s.rest_density
     s.surface[s.n_rows:] = False
     if not (numerics.interior_divergence or numerics.surface_divergence):
@@ -68,7 +71,8 @@ def density_and_surface(s):
     if numerics.interior_divergence:
         s.surface[:nf] &= s.div_r_rest < numerics.interior_divergence
     if numerics.surface_divergence:
-        s.surface[:nf] |= s.div_r_own < numerics.surface_divergence
+        clump = P.rho[:nf] >= s.rest_density[:nf] + P.m[:nf] * w0
+        s.surface[:nf] |= (s.div_r_own < numerics.surface_divergence) & ~clump
 
 
 def pressure_solve(s):

@@ -241,7 +241,10 @@ def test_against_an_experiment():
         assert c["rms"] < np.sqrt(np.mean((still - np.array(c["measured"])) ** 2)), t
     assert s["water_volume_change_percent"] <= 1.0
     for path in (RESULTS / "runs").glob("pores_*__porous_dam_break__*.nc"):
-        assert "measured_surface" in summary(path.stem)
+        run = summary(path.stem)
+        assert "measured_surface" in run
+        if run["status"] == "complete":  # the spacing table's rows: every measured time
+            assert sorted(float(t) for t in run["measured_surface"]) == sorted(reached)
 
 
 def test_water_into_a_dry_porous_box():

@@ -171,6 +171,30 @@ def test_a_pair_pressed_together_on_the_surface_stays_surface():
     assert div_r[top] < 1.5 and div_r[-1] < 1.5
 
 
+def test_a_clump_inside_is_not_free_surface_and_a_pressed_pair_on_top_still_is():
+    """The density stage of a still tank: ten particles collapsed onto one point under the surface
+    see each other where ∇W = 0, so their ∇·r* (own volumes) is under 1.5, but their ρ* is far
+    above ρ0 + m W(0): they are not free surface, and the pressure solve can push them apart
+    (README: the dam break of Liu et al. at dr = 0.0025 m). A pair pressed together on the
+    surface, under that density, stays free surface."""
+    state, _ = build(load_scene("data/scenes/still_tank.toml"))
+    P, nf = state.particles, state.n_fluid
+    clump = np.argsort(np.hypot(P.x[:nf] - 0.5, P.y[:nf] - 0.1))[:10]
+    P.x[clump], P.y[clump] = 0.5 + 1e-4 * DR * np.arange(10), 0.1
+    top = np.flatnonzero(P.y[:nf] > 0.2 - DR)
+    pressed = top[np.argmin(np.abs(P.x[top] - 0.3))]
+    pushed = top[np.argmin(np.abs(P.x[top] - 0.3 - DR))]
+    P.x[pushed] = P.x[pressed] + 0.2 * DR
+    state.xs[:], state.ys[:] = P.x, P.y
+    state.neighbours.update(state.xs, state.ys)
+    stepper.density_and_surface(state)
+    w0 = P.m[0] * kernel_value(0, 0.0, state.h)
+    assert np.all(state.div_r_own[clump] < 1.5) and np.all(P.rho[clump] > RHO0 + w0)
+    assert not state.surface[clump].any()
+    assert np.all(state.div_r_own[[pressed, pushed]] < 1.5) and np.all(P.rho[[pressed, pushed]] < RHO0 + w0)
+    assert state.surface[[pressed, pushed]].all()
+
+
 def test_rest_volume_divergence_on_a_lattice():
     """The values the interior test's threshold 1.9 is set against (README, the numerical method):
     with the rest volumes m_j/ρ0, ∇·r is 2.02 inside the lattice, 1.90 one row under its flat top and
