@@ -71,8 +71,8 @@ def pressure_acceleration(rows, m, rho, p, ptr, nbr, gx, gy, ax, ay):
 
 
 @pjit
-def corrected_pressure_acceleration(rows, m, rho, rho0, p, p_surface, close2, x, y, wet, ptr, nbr, gx, gy,
-                                    ax, ay):
+def corrected_pressure_acceleration(rows, m, rho, rho0, p, p_surface, close2, ramp, x, y, wet, ptr, nbr, gx,
+                                    gy, ax, ay):
     """−(1/ρ0 ∇p)_i with the kernel-gradient correction of Bonet & Lok (1999), used in (10):
     ∇p_i = L_i⁻ᵀ Σ_j V_j (p_j − p_i) ∇_i W_ij, L_i = Σ_j V_j (r_j − r_i) ⊗ ∇_i W_ij,
     V_j = m_j/ρ_j, the sums over the ``wet`` neighbours. Exact for a linear pressure however
@@ -82,9 +82,11 @@ def corrected_pressure_acceleration(rows, m, rho, rho0, p, p_surface, close2, x,
     its truncated kernel sum, not the density of the water it stands for.
 
     This gradient puts no force between two particles at the same pressure, however close. Pairs
-    closer to particle i than √close2_i also get the symmetric pair force of Shao & Lo (2003), measured from the
+    closer to particle i than r_c = √close2_i also get the symmetric pair force of Shao & Lo (2003), measured from the
     free-surface pressure, −m_j (p_i + p_j − 2 p_surface)/ρ0² ∇_i W_ij, which pushes them apart and
-    conserves their momentum (the aim of the dynamic stabilisation of Tsuruta et al. 2013)."""
+    conserves their momentum (the aim of the dynamic stabilisation of Tsuruta et al. 2013). It
+    grows from zero at r_c to full strength at (1 − ``ramp``) r_c: switched on whole, it jumps by
+    about 8 g at the bed, and each pair that crosses r_c within a step gains kinetic energy."""
     for i in prange(rows):
         sx = 0.0
         sy = 0.0
@@ -107,8 +109,9 @@ def corrected_pressure_acceleration(rows, m, rho, rho0, p, p_surface, close2, x,
                 lxy += vj * dx * gy[k]
                 lyx += vj * dy * gx[k]
                 lyy += vj * dy * gy[k]
-                if dx * dx + dy * dy < close2[i]:
-                    c = m[j] * (p[i] + p[j] - 2.0 * p_surface)
+                r2 = dx * dx + dy * dy
+                if r2 < close2[i]:
+                    c = m[j] * (p[i] + p[j] - 2.0 * p_surface) * min(1.0, (1.0 - np.sqrt(r2 / close2[i])) / ramp)
                     rx += c * gx[k]
                     ry += c * gy[k]
         det = lxx * lyy - lxy * lyx

@@ -97,6 +97,8 @@ def corrector(s):
 
 CLOSE_PAIR = 0.8  # / dr: pairs this close also get the symmetric pair force. Below 0.8 the 10 s long
 # run fails; at 1.0 the hydrostatic tank's settled rows move (README, the numerical method).
+CLOSE_PAIR_RAMP = 0.05  # the outer fraction of that distance over which the force grows from zero: without
+# it a still tank started off its lattice gathers speed (README, the numerical method).
 
 
 def corrected_corrector(s):
@@ -109,8 +111,8 @@ def corrected_corrector(s):
     wet[nr:] = wet[P.parent[nr:]]
     close2 = (CLOSE_PAIR * s.scene.numerics.dr) ** 2 * (s.scene.water.density / s.rest_density)  # spacing² ∝ 1/n̄
     operators.corrected_pressure_acceleration(nf, P.m, P.rho, s.scene.water.density, P.p, s.surface_pressure,
-                                              close2, s.xs, s.ys, wet, pairs.ptr, pairs.nbr, pairs.gx,
-                                              pairs.gy, s.ax, s.ay)
+                                              close2, CLOSE_PAIR_RAMP, s.xs, s.ys, wet, pairs.ptr, pairs.nbr,
+                                              pairs.gx, pairs.gy, s.ax, s.ay)
     _advance(s)
 
 

@@ -95,7 +95,7 @@ def test_corrected_gradient_holds_the_free_surface_row_where_the_symmetric_one_g
     density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
     p = RHO0 * 9.8 * (0.4 - y)
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), x, y, np.ones(n, bool), pairs.ptr,
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y, np.ones(n, bool), pairs.ptr,
                                     pairs.nbr, pairs.gx, pairs.gy, ax, ay)
     assert ay == pytest.approx(9.8, rel=1e-9)
     assert np.abs(ax).max() < 1e-9
@@ -115,7 +115,7 @@ def test_corrected_gradient_leaves_out_the_particles_that_are_not_wet():
     p = RHO0 * 9.8 * (0.4 - y)
     p[~wet] = 1e6
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), x, y, wet, pairs.ptr, pairs.nbr,
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y, wet, pairs.ptr, pairs.nbr,
                                     pairs.gx, pairs.gy, ax, ay)
     assert ay[wet] == pytest.approx(9.8, rel=1e-9)
 
@@ -130,11 +130,56 @@ def test_corrected_gradient_pushes_a_close_pair_apart_and_keeps_its_momentum():
     pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
     n = x.size
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, np.full(n, CLOSE2), x, y,
+    corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y,
                                     np.ones(n, bool), pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, ax, ay)
     assert ax[i] < 0 < ax[j] and ax[i] == pytest.approx(-ax[j], rel=1e-12)
     others = np.setdiff1d(np.arange(n), [i, j])
     assert np.abs(ax[others]).max() < 1e-9 * abs(ax[i]) and np.abs(ay).max() < 1e-9 * abs(ax[i])
+
+
+def close_pair_acceleration(gap):
+    """The acceleration of particle i of a pair ``gap`` apart under a uniform 2000 Pa (where the
+    corrected gradient is zero, so only the close-pair force acts), along the line of the pair."""
+    x, y, _, m, _ = lattice()
+    i = np.argmin(np.hypot(x - 0.2, y - 0.2))
+    x[i] += (1.0 - gap) * DR  # gap from its neighbour on the right
+    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
+    n = x.size
+    ax, ay = np.zeros(n), np.zeros(n)
+    corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, np.full(n, CLOSE2),
+                                    stepper.CLOSE_PAIR_RAMP, x, y, np.ones(n, bool), pairs.ptr, pairs.nbr, pairs.gx,
+                                    pairs.gy, ax, ay)
+    return ax[i]
+
+
+def test_the_close_pair_force_grows_from_zero_at_its_distance():
+    """No jump at the close-pair distance r_c: just inside it the force is a small fraction of
+    its full strength, which it reaches (1 − ramp) r_c in; at and beyond r_c there is none."""
+    rc, ramp = stepper.CLOSE_PAIR, stepper.CLOSE_PAIR_RAMP
+    assert close_pair_acceleration(rc + 0.01) == 0.0 and close_pair_acceleration(rc) == 0.0
+    full = close_pair_acceleration(rc * (1 - ramp))
+    assert full < 0
+    assert close_pair_acceleration(rc * (1 - ramp / 10)) == pytest.approx(full / 10, rel=0.05)  # ∇W barely moves
+
+
+def test_a_still_tank_started_off_its_lattice_does_not_gather_speed():
+    """Every fluid particle of the hydrostatic tank (dr = 0.01 m) moved by up to ±0.1 dr at random:
+    the pressure solve first pushes the particles towards rest density, and the speeds it gives
+    them must then die away, not grow. Measured (three seeds): the interior's RMS speed falls from
+    about 5 mm/s at 0.1 s to 2.6-2.7 mm/s at 0.5 s; with the close-pair force switched on whole at
+    its distance it grows to 13-15 mm/s (README, the numerical method)."""
+    state, stepper_ = build(load_scene("data/scenes/still_tank.toml"))
+    P, nf = state.particles, state.n_fluid
+    rng = np.random.default_rng(1)
+    P.x[:nf] += rng.uniform(-0.1, 0.1, nf) * DR
+    P.y[:nf] += rng.uniform(-0.1, 0.1, nf) * DR
+    inner = (P.x[:nf] > 4 * DR) & (P.x[:nf] < 1 - 4 * DR) & (P.y[:nf] > 4 * DR) & (P.y[:nf] < 0.2 - 4 * DR)
+    rms = {}
+    for step in range(1, 501):
+        stepper_.step(0.001)
+        if step in (100, 500):
+            rms[step] = np.sqrt(np.mean(P.u[:nf][inner] ** 2 + P.v[:nf][inner] ** 2))
+    assert rms[500] < rms[100]
 
 
 def divergence_and_density(x, y):
