@@ -44,6 +44,7 @@ HEADERS = {  # column: header with its units
     "PPE its": "PPE iterations a step", "max Courant": "max Courant number", "first symptom": "first symptom",
     "rms_cm": "RMS(simulated − measured) (cm)", "within_bar": "≤ 1.0 cm", "law": "friction law", "alpha": "α",
     "beta": "β", "grain_diameter": "D50 (m)", "mean_rms_cm": "mean RMS (cm)", "max_rms_cm": "largest RMS (cm)",
+    **{f"rms_cm_{t:g}s": f"RMS at {t:g} s (cm)" for t in (0.35, 0.75, 1.15, 1.55, 1.95)},  # Liu et al.'s times
     "time": "t (s)", "profile_rms_over_a": "RMS(η − (25)) / a", "steps": "steps", "steps above (21)": "steps above (21)", "wall contacts": "wall contacts (particle-steps)",
     "sweep": "sweep", "profile_rms": "profile RMS at 1.2 s / a", "ppe_iterations": "PPE iterations a step",
     "submerged_surface": "flagged > 3 dr deep (most)", "water_volume_change_percent": "volume change (%)",
