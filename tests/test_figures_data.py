@@ -373,7 +373,7 @@ def test_runup_page():
     H/d and its beach's slope, and the error from the two; the still beach's speeds finite and its
     still run-up within a spacing of 0 (the top of the still water's cells). R is the greatest of
     the series' running median over RUNUP_WINDOW, never above its greatest sample."""
-    from isph.analysis import RUNUP_WINDOW
+    from isph.analysis import RUNUP_WINDOW, running_median
     from isph.runup import sloping_faces
     from isph.theory import synolakis_runup
 
@@ -392,8 +392,7 @@ def test_runup_page():
         assert float(r["cot_beta"]) == pytest.approx(19.85, rel=1e-3) and run / rise == pytest.approx(float(r["cot_beta"]))
         d, H = sc.wave_depth, sc.initial.amplitude
         t, runup = ds["sample_time"].values, ds["runup"].values
-        median = [np.nanmedian(runup[np.abs(t - tk) <= 0.5 * RUNUP_WINDOW + 1e-9]) for tk in t]
-        assert float(r["runup_over_depth"]) == pytest.approx(np.nanmax(median) / d)
+        assert float(r["runup_over_depth"]) == pytest.approx(np.nanmax(running_median(t, runup, RUNUP_WINDOW)) / d)
         assert float(r["peak_over_depth"]) == pytest.approx(np.nanmax(runup) / d)
         assert float(r["peak_over_depth"]) >= float(r["runup_over_depth"])
         assert float(r["law_over_depth"]) == pytest.approx(synolakis_runup(H, d, run / rise) / d)

@@ -95,8 +95,8 @@ def test_corrected_gradient_holds_the_free_surface_row_where_the_symmetric_one_g
     density(n, m, kernel_value(0, 0.0, H), pairs.ptr, pairs.nbr, pairs.w, rho)
     p = RHO0 * 9.8 * (0.4 - y)
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y, np.ones(n, bool), pairs.ptr,
-                                    pairs.nbr, pairs.gx, pairs.gy, ax, ay)
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y,
+                                    np.ones(n, bool), pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, ax, ay)
     assert ay == pytest.approx(9.8, rel=1e-9)
     assert np.abs(ax).max() < 1e-9
     top = (y > 0.39) & (np.abs(x - 0.2) < 0.1)
@@ -115,51 +115,50 @@ def test_corrected_gradient_leaves_out_the_particles_that_are_not_wet():
     p = RHO0 * 9.8 * (0.4 - y)
     p[~wet] = 1e6
     ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y, wet, pairs.ptr, pairs.nbr,
-                                    pairs.gx, pairs.gy, ax, ay)
+    corrected_pressure_acceleration(n, m, rho, RHO0, p, 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y, wet,
+                                    pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, ax, ay)
     assert ay[wet] == pytest.approx(9.8, rel=1e-9)
 
 
-def test_corrected_gradient_pushes_a_close_pair_apart_and_keeps_its_momentum():
-    """Under a uniform pressure the corrected gradient is zero, and only the close pair (0.4 dr
-    apart) moves: apart, along the line between them, with equal and opposite accelerations."""
+def close_pair(gap):
+    """Particle i moved to ``gap`` spacings from its neighbour j on the right, under a uniform
+    2000 Pa, where the corrected gradient is zero and only the close-pair force acts: i, j and the
+    accelerations."""
     x, y, _, m, _ = lattice()
     i = np.argmin(np.hypot(x - 0.2, y - 0.2))
-    x[i] += 0.6 * DR  # 0.4 dr from its neighbour on the right
-    j = np.argmin(np.hypot(x - (x[i] + 0.4 * DR), y - y[i]))
-    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
-    n = x.size
-    ax, ay = np.zeros(n), np.zeros(n)
-    corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y,
-                                    np.ones(n, bool), pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, ax, ay)
-    assert ax[i] < 0 < ax[j] and ax[i] == pytest.approx(-ax[j], rel=1e-12)
-    others = np.setdiff1d(np.arange(n), [i, j])
-    assert np.abs(ax[others]).max() < 1e-9 * abs(ax[i]) and np.abs(ay).max() < 1e-9 * abs(ax[i])
-
-
-def close_pair_acceleration(gap):
-    """The acceleration of particle i of a pair ``gap`` apart under a uniform 2000 Pa (where the
-    corrected gradient is zero, so only the close-pair force acts), along the line of the pair."""
-    x, y, _, m, _ = lattice()
-    i = np.argmin(np.hypot(x - 0.2, y - 0.2))
-    x[i] += (1.0 - gap) * DR  # gap from its neighbour on the right
+    j = np.argmin(np.hypot(x - (x[i] + DR), y - y[i]))
+    x[i] += (1.0 - gap) * DR
     pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
     n = x.size
     ax, ay = np.zeros(n), np.zeros(n)
     corrected_pressure_acceleration(n, m, np.full(n, RHO0), RHO0, np.full(n, 2000.0), 0.0, np.full(n, CLOSE2),
                                     stepper.CLOSE_PAIR_RAMP, x, y, np.ones(n, bool), pairs.ptr, pairs.nbr, pairs.gx,
                                     pairs.gy, ax, ay)
-    return ax[i]
+    return i, j, ax, ay
+
+
+def test_corrected_gradient_pushes_a_close_pair_apart_and_keeps_its_momentum():
+    """Under a uniform pressure the corrected gradient is zero, and only the close pair (0.4 dr
+    apart) moves: apart, along the line between them, with equal and opposite accelerations."""
+    i, j, ax, ay = close_pair(0.4)
+    assert ax[i] < 0 < ax[j] and ax[i] == pytest.approx(-ax[j], rel=1e-12)
+    others = np.setdiff1d(np.arange(ax.size), [i, j])
+    assert np.abs(ax[others]).max() < 1e-9 * abs(ax[i]) and np.abs(ay).max() < 1e-9 * abs(ax[i])
 
 
 def test_the_close_pair_force_grows_from_zero_at_its_distance():
     """No jump at the close-pair distance r_c: just inside it the force is a small fraction of
     its full strength, which it reaches (1 − ramp) r_c in; at and beyond r_c there is none."""
     rc, ramp = stepper.CLOSE_PAIR, stepper.CLOSE_PAIR_RAMP
-    assert close_pair_acceleration(rc + 0.01) == 0.0 and close_pair_acceleration(rc) == 0.0
-    full = close_pair_acceleration(rc * (1 - ramp))
+
+    def push(gap):  # on the particle moved, along the pair
+        i, _, ax, _ = close_pair(gap)
+        return ax[i]
+
+    assert push(rc + 0.01) == 0.0 and push(rc) == 0.0
+    full = push(rc * (1 - ramp))
     assert full < 0
-    assert close_pair_acceleration(rc * (1 - ramp / 10)) == pytest.approx(full / 10, rel=0.05)  # ∇W barely moves
+    assert push(rc * (1 - ramp / 10)) == pytest.approx(full / 10, rel=0.05)  # ∇W barely moves
 
 
 def test_a_still_tank_started_off_its_lattice_does_not_gather_speed():

@@ -72,3 +72,16 @@ def test_front_against_the_measured_front():
     reached = (T <= 0.7 * scale) & (Z * a < scene.tank.length)
     assert out["T"] == T[reached].tolist() and len(out["T"]) == 4
     assert out["rms"] == pytest.approx(0.1, abs=1e-9) and out["largest"] == pytest.approx(0.1, abs=1e-9)
+
+
+def test_the_running_median_of_the_runup_ignores_a_hop_of_a_few_samples():
+    """The run-up is held to the law by its running median (isph.analysis.RUNUP_WINDOW): over
+    0.1 s of samples 0.01 s apart, three samples of a particle hopping 0.05 m up the slope leave a
+    steady 0.02 m untouched, while a rise that lasts the window moves it."""
+    from isph.analysis import RUNUP_WINDOW, running_median
+
+    t = np.round(np.arange(0.0, 1.0, 0.01), 10)
+    hop = np.where((t >= 0.5) & (t < 0.53), 0.07, 0.02)
+    assert np.nanmax(hop) == 0.07 and np.nanmax(running_median(t, hop, RUNUP_WINDOW)) == 0.02
+    rise = np.where(t >= 0.5, 0.07, 0.02)
+    assert running_median(t, rise, RUNUP_WINDOW)[-1] == 0.07
