@@ -41,6 +41,11 @@ sweeps:
     key: numerics.dr
     values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
     overrides: ["numerics.dt=0", "numerics.shifting=true"]
+  convergence_euler:         # the Euler equations' own wave (initial.theory = euler), with shifting
+    cases: [solitary_exact]
+    key: numerics.dr
+    values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
+    overrides: ["numerics.dt=0", "numerics.shifting=true", "initial.theory=euler"]
   convergence_no_shifting:   # the same without shifting
     cases: [solitary_exact]
     key: numerics.dr

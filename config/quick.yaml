@@ -43,6 +43,11 @@ sweeps:
     key: numerics.dr
     values: [0.04, 0.025, 0.02]
     overrides: ["numerics.dt=0", "numerics.shifting=true"]
+  convergence_euler:         # the Euler equations' own wave (initial.theory = euler), with shifting
+    cases: [solitary_exact]
+    key: numerics.dr
+    values: [0.04, 0.025, 0.02]
+    overrides: ["numerics.dt=0", "numerics.shifting=true", "initial.theory=euler"]
   convergence_no_shifting:
     cases: [solitary_exact]
     key: numerics.dr

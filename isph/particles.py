@@ -1,23 +1,24 @@
 """Particles as a structure of flat arrays, and their construction from a scene.
 
 Fluid particles sit on a square lattice of spacing dr, each at the centre of the dr × dr cell it
-stands for; in a porous block whose pores hold the water the lattice is 1/√n wider
-(`isph.porous`). The boundary particles lie in rows along the faces of the solids (the tank's
-walls and the scene's solids), dr apart along each face and (k + ½) dr behind it: the first row
-are wall particles, the next two dummy particles (the paper's one row of walls and two of
-dummies). Behind a face along the lattice's lines the rows fall on the lattice's cell centres,
-where the fluid's neighbours are. Particles are stored fluid first, then wall, then dummy, and
-none is created or destroyed.
+stands for; under a wave each column is stretched so that its top cell ends at the surface; in a
+porous block whose pores hold the water the lattice is 1/√n wider (`isph.porous`). The boundary
+particles lie in rows along the faces of the solids (the tank's walls and the scene's solids),
+dr apart along each face and (k + ½) dr behind it: the first row are wall particles, the next
+two dummy particles (the paper's one row of walls and two of dummies). Behind a face along the
+lattice's lines the rows fall on the lattice's cell centres, where the fluid's neighbours are.
+Particles are stored fluid first, then wall, then dummy, and none is created or destroyed.
 """
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import shapely
 from scipy.spatial import cKDTree
 
 from isph.kernels import kernel_value
-from isph.theory import SOLITARY_THEORIES, grimshaw_velocity
+from isph.theory import SOLITARY_THEORIES, SOLITARY_VELOCITIES
 
 FLUID, WALL, DUMMY = 0, 1, 2
 KIND_NAMES = {FLUID: "fluid", WALL: "wall", DUMMY: "dummy"}
@@ -107,15 +108,45 @@ def _boundary_rows(scene):
 
 def _water_points(scene):
     """(x, y) of the water's particles outside the blocks whose pores hold it, ordered by x, then
-    y: the lattice's cell centres in the open tank under the wave's surface or in a water block.
-    Beside a sloping face they stand between 0 and dr from it, not dr/2 (README, sloping beds)."""
+    y, and each one's stretch (its cell's height over dr; 1 but under a wave): the lattice's cell
+    centres in the open tank under the wave's surface or in a water block, each column under a wave
+    stretched to it (`_stretch_to_surface`). Beside a sloping face they stand between 0 and dr from it, not dr/2
+    (README, sloping beds)."""
     s, dr, L, H = scene, scene.numerics.dr, scene.tank.length, scene.tank.height
     X, Y = np.meshgrid((np.arange(round(L / dr)) + 0.5) * dr, (np.arange(round(H / dr)) + 0.5) * dr, indexing="ij")
-    water = shapely.contains_xy(open_tank(s), X, Y) & _wet(s, X, Y, _wave_elevation(s, X))
+    eta = _wave_elevation(s, X)
+    water = shapely.contains_xy(open_tank(s), X, Y) & _wet(s, X, Y, eta)
     for b in s.porous:
         if b.holds_water:  # filled by `_pore_water` instead
             water &= ~b.contains(X, Y)
-    return X[water], Y[water]
+    stretch = np.ones_like(Y)
+    if s.initial.kind == "solitary":
+        Y, stretch = _stretch_to_surface(water, Y, s.water.level + eta[:, 0], dr)
+    return X[water], Y[water], stretch[water]
+
+
+def _stretch_to_surface(water, Y, surface, dr):
+    """The lattice's columns spaced so that each one's top cell ends at the ``surface`` above it:
+    the topmost run of wet cells of a column, from the lower edge of its lowest cell, evenly over
+    its n cells. The cells whose centres are under the surface are as many as whole spacings fit
+    there, so a run keeps its particles and stretches by a factor within 1 ± 1/(2n), and the wave's
+    crest and volume are the theory's whatever a/dr is (a lattice cut at the surface loses up to
+    dr/2 of the crest: the convergence page). A column whose top cell does not end within dr/2 of
+    the surface (under a solid, or a water block above it) is left as it is. Returns the new Y and
+    each point's factor, by which its mass and volume scale."""
+    Y, stretch = Y.copy(), np.ones_like(Y)
+    for i in range(Y.shape[0]):
+        wet = np.flatnonzero(water[i])
+        if wet.size == 0 or abs(Y[i, wet[-1]] + 0.5 * dr - surface[i]) > 0.5 * dr:
+            continue
+        top = lo = wet[-1]
+        while lo > 0 and water[i, lo - 1]:
+            lo -= 1
+        bottom = Y[i, lo] - 0.5 * dr
+        spacing = (surface[i] - bottom) / (top - lo + 1)
+        Y[i, lo:top + 1] = bottom + (np.arange(top - lo + 1) + 0.5) * spacing
+        stretch[i, lo:top + 1] = spacing / dr
+    return Y, stretch
 
 
 def _wave_elevation(scene, X):
@@ -160,12 +191,14 @@ def _pore_water(scene):
 
 def _initial_velocity(scene, X, Y, eta):
     """(u, v) of the wave: (26) u = η √(g/d) or the Boussinesq-consistent u = c η/(d + η), v = 0,
-    for the paper's wave; the third-order wave's own (u, v) (`isph.theory.grimshaw_velocity`)."""
+    for the paper's wave; the third-order and Euler waves' own (u, v)
+    (`isph.theory.SOLITARY_VELOCITIES`)."""
     g, d, a = scene.water.gravity, scene.wave_depth, scene.initial.amplitude
     if scene.initial.kind != "solitary":
         return np.zeros_like(eta), np.zeros_like(eta)
-    if scene.initial.theory == "grimshaw":
-        return grimshaw_velocity(X, Y - (scene.water.level - d), 0.0, a, d, scene.initial.crest_x, g)
+    if scene.initial.theory in SOLITARY_VELOCITIES:
+        velocity = SOLITARY_VELOCITIES[scene.initial.theory]
+        return velocity(X, Y - (scene.water.level - d), 0.0, a, d, scene.initial.crest_x, g)
     if scene.initial.velocity == "paper":
         return eta * np.sqrt(g / d), np.zeros_like(eta)
     return np.sqrt(g * (d + a)) * eta / (d + eta), np.zeros_like(eta)
@@ -184,12 +217,14 @@ def initial_fields(scene, x, y):
     return u, v, p
 
 
+@lru_cache(maxsize=16)
 def lattice_mass(rho0, dr, h, kernel):
     """(4) m = ρ0 / Σ_j W_ij, the sum taken over the full initial lattice around a particle.
 
-    Every particle gets this mass: taking (4) over each particle's own neighbours would make the
-    free-surface particles (half their neighbours missing) heavier, and the rows under them denser
-    than ρ0 at rest, which the pressure solve would then push apart.
+    Every particle gets this mass (a stretched column's, times its stretch): taking (4) over each
+    particle's own neighbours would make the free-surface particles (half their neighbours missing)
+    heavier, and the rows under them denser than ρ0 at rest, which the pressure solve would then
+    push apart.
     """
     reach = int(np.ceil(2 * h / dr))
     k = np.arange(-reach, reach + 1) * dr
@@ -199,7 +234,7 @@ def lattice_mass(rho0, dr, h, kernel):
 
 def build_particles(scene, h, kernel):
     """Lay out the particles of ``scene``, with the mass (4) and hydrostatic pressure."""
-    X, Y = _water_points(scene)
+    X, Y, stretch = _water_points(scene)
     x_pores, y_pores = _pore_water(scene)
     xb, yb, row = _boundary_rows(scene)
     order = np.lexsort((yb, xb, row > 0))  # walls, then dummies, each in the lattice's order
@@ -218,5 +253,6 @@ def build_particles(scene, h, kernel):
             np.column_stack([x[dummies], y[dummies]]))
         parent[dummies] = walls[nearest]
     m = np.full(x.size, lattice_mass(scene.water.density, scene.numerics.dr, h, kernel))
+    m[:X.size] *= stretch
     return Particles(x=x, y=y, u=u, v=v, p=p, rho=np.full_like(x, scene.water.density), m=m,
                      kind=kind, parent=parent)

@@ -115,14 +115,15 @@ def window_average(x, p, half_width):
     return out
 
 
-def particle_volume(blocks, x, y, dr):
-    """The share of the medium a particle at each point stands for: dr², or dr²/n inside a block
-    whose pores hold the water (n of the medium is water there)."""
+def particle_volume(blocks, x, y, dr, stretch=1.0):
+    """The share of the medium a particle at each point stands for: ``stretch`` dr², or that over n
+    inside a block whose pores hold the water (n of the medium is water there); ``stretch`` is the
+    particle's mass over the lattice's (`isph.particles`: a column stretched under a wave)."""
     fraction = np.ones(np.shape(x))
     for b in blocks:
         if b.holds_water:
             fraction[b.contains(x, y)] = b.porosity
-    return dr * dr / fraction
+    return stretch * dr * dr / fraction
 
 
 def kernel_stencil(h, kernel, per_h=8):

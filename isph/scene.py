@@ -17,7 +17,7 @@ import numpy as np
 import shapely
 import shapely.validation
 
-from isph.theory import GRIMSHAW_LIMIT, grimshaw_velocity
+from isph.theory import GRIMSHAW_LIMIT, SOLITARY_VELOCITIES
 
 FRICTION_LAWS = {"paper": ("grain_diameter", "permeability", "forchheimer"),  # the keys each law reads
                  "engelund": ("grain_diameter", "alpha", "beta")}
@@ -60,8 +60,9 @@ class Initial:
     velocity: str = _spec("initial velocity of the paper's wave (25): (26) u = η√(g/d), or the Boussinesq "
                           "u = cη/(d+η); the third-order wave has its own", "paper", choices=("paper", "boussinesq"))
     theory: str = _spec("the solitary wave, its initial fields and the reference of the run: the paper's "
-                        "first-order (25)-(26), or Grimshaw's (1971) third-order solution of the Euler equations",
-                        "paper", choices=("paper", "grimshaw"))
+                        "first-order (25)-(26), Grimshaw's (1971) third-order solution of the Euler equations, or "
+                        "the Euler equations' own wave (Clamond & Dutykh 2013)", "paper",
+                        choices=("paper", "grimshaw", "euler"))
 
 
 @dataclass(frozen=True)
@@ -407,9 +408,9 @@ def check_scene(s):
         if s.initial.theory == "grimshaw" and a / d > GRIMSHAW_LIMIT:
             raise SceneError(f"initial.amplitude / depth = {a / d:.3g} is out of range: allowed <= "
                              f"{GRIMSHAW_LIMIT} for initial.theory = 'grimshaw' (its third order holds no higher)")
-        if s.initial.theory == "grimshaw" and s.initial.velocity != "paper":
+        if s.initial.theory in SOLITARY_VELOCITIES and s.initial.velocity != "paper":
             raise SceneError(f"initial.velocity = {s.initial.velocity!r} is out of range: allowed only with "
-                             "initial.theory = 'paper' (the third-order wave has its own velocity)")
+                             f"initial.theory = 'paper' (the {s.initial.theory} wave has its own velocity)")
         if not 0 < s.initial.crest_x < L:
             raise SceneError(f"initial.crest_x = {s.initial.crest_x} is out of range: allowed 0 < x < {L}")
         if s.water.level + a > H:
@@ -531,13 +532,13 @@ def _on_the_lattice(key, value, dr):
 
 
 def initial_speed(s):
-    """Largest speed of the initial condition: (26), the Boussinesq form, or the third-order wave,
-    at the crest's surface."""
+    """Largest speed of the initial condition: (26), the Boussinesq form, or the third-order or
+    Euler wave, at the crest's surface."""
     if s.initial.kind != "solitary":
         return 0.0
     a, d, g = s.initial.amplitude, s.wave_depth, s.water.gravity
-    if s.initial.theory == "grimshaw":
-        return float(grimshaw_velocity(0.0, d + a, 0.0, a, d, 0.0, g)[0])
+    if s.initial.theory in SOLITARY_VELOCITIES:
+        return float(SOLITARY_VELOCITIES[s.initial.theory](0.0, d + a, 0.0, a, d, 0.0, g)[0][()])
     if s.initial.velocity == "paper":
         return a * math.sqrt(g / d)
     return math.sqrt(g * (d + a)) * a / (d + a)

@@ -1,6 +1,9 @@
-"""Closed-form results the model is checked against (the paper's equation numbers)."""
+"""Results the model is checked against: closed forms (the paper's equation numbers) and the
+solitary wave of the Euler equations (`isph.euler_wave`)."""
 
 import numpy as np
+
+from isph.euler_wave import euler_celerity, euler_elevation, euler_velocity
 
 
 def solitary_celerity(a, d, g):
@@ -73,6 +76,11 @@ def grimshaw_velocity(x, y, t, a, d, x0, g):
 SOLITARY_THEORIES = {  # initial.theory: (elevation, celerity) of the wave, the reference of its run
     "paper": (solitary_elevation, solitary_celerity),
     "grimshaw": (grimshaw_elevation, grimshaw_celerity),
+    "euler": (euler_elevation, euler_celerity),
+}
+SOLITARY_VELOCITIES = {  # initial.theory: (u, v)(x, y above the bed, t, a, d, x0, g) of the waves with their own
+    "grimshaw": grimshaw_velocity,
+    "euler": euler_velocity,
 }
 
 

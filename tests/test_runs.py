@@ -183,15 +183,21 @@ def test_resume_refuses_a_different_scene(tmp_path, scenes):
 
 
 def test_a_wave_on_the_beach_reads_its_run_up_and_info_reports_it(tmp_path, scenes):
-    """The run-up case, coarse and short: the run-up series starts at 0 (the still water's top row
-    under the shoreline reaches the still level), is sampled with the crest's interval, and
-    `isph info` reports it against Synolakis's law rather than a crest on a flat bed."""
+    """The run-up case, coarse and short: the run-up series starts between 0 and the wave's tail
+    over the beach (the top row under the shoreline is stretched to the surface there, a few μm
+    above the still level), is sampled with the crest's interval, and `isph info` reports it
+    against Synolakis's law rather than a crest on a flat bed."""
+    from isph.analysis import reference_wave
+
     out = tmp_path / "runup.nc"
     proc = run_cli(scenes / "runup.toml", out, "numerics.dr=0.04", "numerics.t_end=0.2", "output.times=[0.2]")
     assert proc.returncode == 0, proc.stderr
     ds = open_result(out)
     runup = ds["runup"].values
-    assert runup.size == ds.sizes["sample"] and runup[0] == pytest.approx(0.0, abs=1e-12)
+    sc = ds.attrs["scene"]
+    beach = np.linspace(sc.solids[0].bed[0][0], sc.tank.length, 1001)
+    tail = float(reference_wave(sc)[0](beach, 0.0).max())
+    assert runup.size == ds.sizes["sample"] and -1e-12 <= runup[0] <= tail + 1e-12
     assert np.all(np.isfinite(runup)) and np.all(np.abs(runup) < 0.04)
     info = subprocess.run([sys.executable, "-m", "isph.cli", "info", str(out)], capture_output=True, text=True)
     assert info.returncode == 0 and "run-up R/d" in info.stdout and "Synolakis" in info.stdout

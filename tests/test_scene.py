@@ -84,6 +84,14 @@ def test_bad_value_is_rejected_with_the_key_named(scenes, scene, override, words
     assert words in message and "\n" not in message
 
 
+def test_the_euler_wave_has_its_own_velocity_and_the_solitary_limit(scenes):
+    """initial.theory = 'euler' takes no initial.velocity, and waves up to the solitary limit
+    (a/d = 0.5 is refused for the third-order wave, not for the Euler one)."""
+    with pytest.raises(SceneError, match="initial.velocity"):
+        load_scene(scenes / "solitary_exact.toml", ["initial.theory='euler'", "initial.velocity='boussinesq'"])
+    assert load_scene(scenes / "solitary_exact.toml", ["initial.theory='euler'", "initial.amplitude=0.1"])
+
+
 def test_missing_file_and_unknown_section(tmp_path, scenes):
     with pytest.raises(SceneError, match="no such scene file"):
         load_scene(tmp_path / "nope.toml")
