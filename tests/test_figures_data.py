@@ -289,10 +289,12 @@ def test_convergence_page_tables():
 
 
 def test_convergence_page_shows_the_exact_cases_numbers():
-    finest = min((r for r in table("convergence") if r["sweep"] == "convergence" and r["status"] == "complete"),
-                 key=lambda r: float(r["dr"]))
+    """The finest spacing's error of the third-order and the Euler starts."""
     html = (ROOT / "book" / "_build" / "html" / "convergence.html").read_text()
-    assert f"{float(finest['error_percent']):.2f}" in html
+    for sweep in ("convergence", "convergence_euler"):
+        finest = min((r for r in table("convergence") if r["sweep"] == sweep and r["status"] == "complete"),
+                     key=lambda r: float(r["dr"]))
+        assert f"{float(finest['error_percent']):.2f}" in html, sweep
 
 
 def test_shifting_keeps_the_hydrostatic_tank():
