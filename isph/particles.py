@@ -1,8 +1,9 @@
 """Particles as a structure of flat arrays, and their construction from a scene.
 
 Fluid particles sit on a square lattice of spacing dr, each at the centre of the dr × dr cell it
-stands for; under a wave each column is stretched so that its top cell ends at the surface; in a
-porous block whose pores hold the water the lattice is 1/√n wider (`isph.porous`). The boundary
+stands for; each column is stretched so that its top cell ends at the surface and, over a sloping
+bed, its lowest starts on the bed; in a porous block whose pores hold the water the lattice is
+1/√n wider (`isph.porous`). The boundary
 particles lie in rows along the faces of the solids (the tank's walls and the scene's solids),
 dr apart along each face and (k + ½) dr behind it: the first row are wall particles, the next
 two dummy particles (the paper's one row of walls and two of dummies). Behind a face along the
@@ -18,6 +19,7 @@ import shapely
 from scipy.spatial import cKDTree
 
 from isph.kernels import kernel_value
+from isph.walls import GAP
 from isph.theory import SOLITARY_THEORIES, SOLITARY_VELOCITIES
 
 FLUID, WALL, DUMMY = 0, 1, 2
@@ -108,10 +110,9 @@ def _boundary_rows(scene):
 
 def _water_points(scene):
     """(x, y) of the water's particles outside the blocks whose pores hold it, ordered by x, then
-    y, and each one's stretch (its cell's height over dr; 1 but under a wave): the lattice's cell
-    centres in the open tank under the wave's surface or in a water block, each column under a wave
-    stretched to it (`_stretch_to_surface`). Beside a sloping face they stand between 0 and dr from it, not dr/2
-    (README, sloping beds)."""
+    y, and each one's stretch (its cell's height over dr): the lattice's cell centres in the open
+    tank under the wave's surface or in a water block, each column that reaches the surface laid
+    from its bed to it (`_stretch_columns`)."""
     s, dr, L, H = scene, scene.numerics.dr, scene.tank.length, scene.tank.height
     X, Y = np.meshgrid((np.arange(round(L / dr)) + 0.5) * dr, (np.arange(round(H / dr)) + 0.5) * dr, indexing="ij")
     eta = _wave_elevation(s, X)
@@ -119,21 +120,23 @@ def _water_points(scene):
     for b in s.porous:
         if b.holds_water:  # filled by `_pore_water` instead
             water &= ~b.contains(X, Y)
-    stretch = np.ones_like(Y)
-    if s.initial.kind == "solitary":
-        Y, stretch = _stretch_to_surface(water, Y, s.water.level + eta[:, 0], dr)
+    Y, stretch = _stretch_columns(water, X, Y, s.water.level + eta[:, 0], dr, open_tank(s).boundary)
     return X[water], Y[water], stretch[water]
 
 
-def _stretch_to_surface(water, Y, surface, dr):
-    """The lattice's columns spaced so that each one's top cell ends at the ``surface`` above it:
-    the topmost run of wet cells of a column, from the lower edge of its lowest cell, evenly over
-    its n cells. The cells whose centres are under the surface are as many as whole spacings fit
-    there, so a run keeps its particles and stretches by a factor within 1 ± 1/(2n), and the wave's
-    crest and volume are the theory's whatever a/dr is (a lattice cut at the surface loses up to
-    dr/2 of the crest: the convergence page). A column whose top cell does not end within dr/2 of
-    the surface (under a solid, or a water block above it) is left as it is. Returns the new Y and
-    each point's factor, by which its mass and volume scale."""
+def _stretch_columns(water, X, Y, surface, dr, faces):
+    """The lattice's columns spaced evenly from their bed to the ``surface`` above them, so that
+    the top cell ends at the surface and the lowest starts on the bed: the topmost run of wet cells
+    of a column, from the face under its lowest cell's centre, which lies within dr of it (the next
+    centre down is in the solid), or from that cell's lower edge where no face is there (in a water
+    block) or the first particle would stand nearer a face than the walls allow (a steep face). The cells whose centres are under the surface and above the
+    bed are as many as whole spacings fit between them, so a run keeps its particles and stretches
+    by a factor within 1 ± 1/(2n): the wave's crest and volume are the theory's whatever a/dr is (a
+    lattice cut at the surface loses up to dr/2 of the crest: the convergence page), and the water
+    over a sloping bed starts on it (the lattice leaves it 0 to dr above it: the run-up page). A
+    column whose top cell does not end within dr/2 of the surface (under a solid, or a water block
+    above it) is left as it is. Returns the new Y and each point's factor, by which its mass and
+    volume scale."""
     Y, stretch = Y.copy(), np.ones_like(Y)
     for i in range(Y.shape[0]):
         wet = np.flatnonzero(water[i])
@@ -142,9 +145,18 @@ def _stretch_to_surface(water, Y, surface, dr):
         top = lo = wet[-1]
         while lo > 0 and water[i, lo - 1]:
             lo -= 1
+        n, x = top - lo + 1, X[i, lo]
         bottom = Y[i, lo] - 0.5 * dr
-        spacing = (surface[i] - bottom) / (top - lo + 1)
-        Y[i, lo:top + 1] = bottom + (np.arange(top - lo + 1) + 0.5) * spacing
+        cut = faces.intersection(shapely.LineString([(x, Y[i, lo]), (x, Y[i, lo] - dr)]))  # the bed
+        if not cut.is_empty:
+            on_face = float(np.max(shapely.get_coordinates(cut)[:, 1]))
+            first = shapely.Point(x, on_face + 0.5 * (surface[i] - on_face) / n)
+            if faces.distance(first) >= GAP * dr:
+                bottom = on_face
+        if abs(surface[i] - bottom - n * dr) < 1e-9 * dr:  # a whole column: the lattice as it is
+            continue
+        spacing = (surface[i] - bottom) / n
+        Y[i, lo:top + 1] = bottom + (np.arange(n) + 0.5) * spacing
         stretch[i, lo:top + 1] = spacing / dr
     return Y, stretch
 

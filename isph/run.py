@@ -63,7 +63,8 @@ def _sample(writer, state):
     sc, P, nf = state.scene, state.particles, state.n_fluid
     x, y = P.x[:nf], P.y[:nf]
     dr, level = sc.numerics.dr, sc.water.level
-    volume = particle_volume(sc.porous, x, y, dr, P.m[:nf] / lattice_mass(sc.water.density, dr, state.h, state.kernel))
+    stretch = P.m[:nf] / lattice_mass(sc.water.density, dr, state.h, state.kernel)  # isph.particles
+    volume = particle_volume(sc.porous, x, y, dr, stretch)
     height, position = (crest(x, y, dr, state.h, state.kernel, level, sc.wave_depth, volume) if sc.output.crest
                         else (np.nan, np.nan))
     gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel, volume) - level
@@ -75,7 +76,7 @@ def _sample(writer, state):
                             np.arange(rows) < nf, state.h, state.kernel)
     writer.sample(gauges, probes, sample_time=state.t, crest_height=height, crest_x=position,
                   fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()),
-                  runup=runup(sloping_faces(sc), x, y, dr, level),
+                  runup=runup(sloping_faces(sc), x, y, dr, level, stretch),
                   paddle_x=state.paddle.x if state.paddle else np.nan,
                   paddle_force=state.paddle.force(P, dr) if state.paddle else np.nan)
 

@@ -25,14 +25,16 @@ def has_sloping_face(scene):
     return len(sloping_faces(scene)[0]) > 0
 
 
-def runup(faces, x, y, dr, level):
-    """R: the largest y + dr/2 − level of a fluid particle (x, y) within REACH dr of a sloping
-    face, the top of the cell it stands for (0 at rest: the top row's centres are dr/2 under the
-    still level); NaN without sloping faces or with none wet."""
+def runup(faces, x, y, dr, level, stretch=1.0):
+    """R: the largest y + s dr/2 − level of a fluid particle (x, y) within REACH dr of a sloping
+    face, the top of the cell it stands for, s its stretch (the cell's height over dr,
+    `isph.particles`; 0 at rest: the top row's cells end at the still level); NaN without sloping
+    faces or with none wet."""
     a, b = faces
     if not len(a):
         return np.nan
     lo, hi = np.minimum(a, b).min(axis=0) - REACH * dr, np.maximum(a, b).max(axis=0) + REACH * dr
     i = np.flatnonzero((x > lo[0]) & (x < hi[0]) & (y > lo[1]) & (y < hi[1]))
     wet = i[np.min(nearest_points(np.column_stack([x[i], y[i]]), a, b)[1], axis=1) < REACH * dr] if i.size else i
-    return float(y[wet].max()) + 0.5 * dr - level if wet.size else np.nan
+    top = y + 0.5 * dr * np.broadcast_to(stretch, np.shape(y))
+    return float(top[wet].max()) - level if wet.size else np.nan

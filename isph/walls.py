@@ -9,6 +9,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import shapely
 
+GAP = 0.25  # / dr: the least distance a fluid particle keeps from a face
+
 
 def nearest_points(p, a, b):
     """For points p, (m, 2), and segments from a to b, (n, 2) each: the nearest point of each
@@ -89,7 +91,7 @@ def wall_contact(s):
     nearest face it may leave by, and remove its velocity into that face: the tank's walls
     first, then the scene's solids."""
     P, nf, contact = s.particles, s.n_fluid, s.walls
-    gap = 0.25 * s.scene.numerics.dr
+    gap = GAP * s.scene.numerics.dr
     x, y, u, v = P.x[:nf], P.y[:nf], P.u[:nf], P.v[:nf]
     held = np.zeros(nf, bool)
     for coordinate, speed, edge, outward in ((x, u, contact.left + gap, 1), (x, u, contact.length - gap, -1),

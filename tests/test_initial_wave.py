@@ -1,11 +1,13 @@
-"""The initial wave as the particles lay it (isph.particles: each column stretched to the surface)."""
+"""The initial water as the particles lay it (isph.particles: each column laid evenly from its bed
+to the surface)."""
 
 import numpy as np
 import pytest
+import shapely
 
 from isph.analysis import reference_wave
 from isph.build import build
-from isph.particles import lattice_mass
+from isph.particles import lattice_mass, open_tank
 from isph.porous import particle_volume
 from isph.scene import load_scene
 from isph.surface import surface_height
@@ -50,3 +52,22 @@ def test_each_column_keeps_its_particles_and_holds_the_waves_volume():
     assert np.sum(stretch) * dr * dr == pytest.approx(water, rel=1e-6)
     centres = (np.arange(round(L / dr)) + 0.5) * dr
     assert x.size == np.sum(np.ceil((d + reference_wave(lattice)[0](centres, 0.0)) / dr - 0.5))  # the lattice's count
+
+
+def test_over_a_sloping_bed_each_column_starts_on_the_bed():
+    """On the still beach (1:19.85) the lowest particle of every column over the slope stands half
+    its own spacing above the bed under it (on the lattice it stood 0 to dr above it), and the
+    particles' volumes add up to the water's area to 1e-3 (measured 5e-4: the columns at the
+    shoreline under dr/2 deep hold no particle)."""
+    scene = load_scene("data/scenes/still_beach.toml")
+    state, _ = build(scene)
+    P, nf, dr = state.particles, state.n_fluid, scene.numerics.dr
+    x, y = P.x[:nf], P.y[:nf]
+    stretch = P.m[:nf] / lattice_mass(scene.water.density, dr, state.h, state.kernel)
+    (x0, y0), (x1, y1) = scene.solids[0].bed
+    slope = np.unique(x[x > x0])
+    lowest = [np.flatnonzero(x == c)[np.argmin(y[x == c])] for c in slope]
+    bed = y0 + (x[lowest] - x0) * (y1 - y0) / (x1 - x0)
+    assert np.allclose(y[lowest] - bed, 0.5 * stretch[lowest] * dr, atol=1e-12)
+    area = shapely.box(0.0, 0.0, scene.tank.length, scene.water.level).intersection(open_tank(scene)).area
+    assert np.sum(stretch) * dr * dr == pytest.approx(area, rel=1e-3)

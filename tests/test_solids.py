@@ -93,4 +93,6 @@ def test_the_run_up_is_the_highest_fluid_particle_touching_a_sloping_face():
     touching = np.cos(np.arctan(0.25))  # the distance to the face is this much of the height above it
     assert y[1] - y[0] > 0 and 1.4 * touching < 1.5 and 5 * touching > 1.5
     assert runup(faces, x, y, DR, 0.1) == pytest.approx(y[1] + 0.5 * DR - 0.1)  # not the one off the face, nor the far one
+    squeezed = np.array([1.0, 0.6, 1.0, 1.0])  # its column's stretch: the top of its cell is 0.3 DR up
+    assert runup(faces, x, y, DR, 0.1, squeezed) == pytest.approx(y[1] + 0.3 * DR - 0.1)
     assert np.isnan(runup(sloping_faces(parse_scene(TANK)), x, y, DR, 0.1))
