@@ -7,7 +7,7 @@ import numpy as np
 import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
-from isph.particles import lattice_mass
+from isph.particles import cell_stretch
 from isph.porous import block_permeability, particle_volume
 from isph.scene import Scene, read_table
 from isph.runup import has_sloping_face, sloping_faces
@@ -58,7 +58,7 @@ def profile(ds, t, spacing=None):
     snap = ds.sel(time=t, method="nearest")
     fluid = (ds["kind"] == 0).values
     x, y = snap["x"].values[fluid], snap["y"].values[fluid]
-    stretch = ds["mass"].values[fluid] / lattice_mass(sc.water.density, dr, numerics.h, KERNELS[numerics.kernel])
+    stretch = cell_stretch(sc, ds["mass"].values[fluid])
     stations = np.arange(dr, sc.tank.length - dr / 2, spacing or dr)
     eta = surface_height(x, y, stations, dr, numerics.h, KERNELS[numerics.kernel],
                          particle_volume(sc.porous, x, y, dr, stretch)) - sc.water.level

@@ -45,9 +45,8 @@ class EulerSolitaryWave:
         u, v = np.zeros(x.shape), np.zeros(x.shape)
         columns, which = np.unique(x.ravel(), return_inverse=True)
         which = which.reshape(x.shape)
-        level_y = np.array([np.interp(columns, xl, yl) for xl, yl in zip(self.x, self.y)])
-        level_u = np.array([np.interp(columns, xl, ul) for xl, ul in zip(self.x, self.u)])
-        level_v = np.array([np.interp(columns, xl, vl) for xl, vl in zip(self.x, self.v)])
+        level_y, level_u, level_v = (np.array([np.interp(columns, xl, fl) for xl, fl in zip(self.x, field)])
+                                     for field in (self.y, self.u, self.v))
         for c in range(columns.size):
             at = which == c
             u[at] = np.interp(y[at], level_y[:, c], level_u[:, c])
@@ -89,14 +88,16 @@ def euler_solitary_wave(epsilon):
     eta, froude, xi, k = _babenko(float(epsilon))
     eta_hat = np.fft.fft(eta)
     mean = eta_hat[0].real / MODES
-    K = np.maximum(np.abs(k), 1e-300)
+    wavy, K = k != 0.0, np.abs(k[k != 0.0])
+    scale = -np.expm1(-2.0 * K)  # 2 sinh K / e^K
     rows = {name: np.empty((LEVELS, MODES)) for name in ("x", "y", "u", "v")}
+    cosh, sinh, slope = np.zeros(MODES), np.zeros(MODES), np.ones(MODES)  # slope: 1 at k = 0
     for row, zeta in enumerate(np.linspace(-1.0, 0.0, LEVELS)):
-        # cosh(K(ζ + 1))/sinh K and sinh(K(ζ + 1))/sinh K, K = |k|, written so as not to overflow
-        grow, fall = np.exp(K * zeta), np.exp(-K * (zeta + 2.0)) * (k != 0.0)
-        cosh = (grow + fall) / -np.expm1(-2.0 * K)
-        sinh = np.where(k == 0.0, 0.0, (grow - fall) / -np.expm1(-2.0 * K))
-        dx = 1.0 + np.fft.ifft(np.where(k == 0.0, 1.0, K * cosh) * eta_hat).real
+        # cosh(K(ζ + 1))/sinh K and sinh(K(ζ + 1))/sinh K, K = |k| > 0, written so as not to overflow
+        grow, fall = np.exp(K * zeta), np.exp(-K * (zeta + 2.0))
+        cosh[wavy], sinh[wavy] = (grow + fall) / scale, (grow - fall) / scale
+        slope[wavy] = K * cosh[wavy]
+        dx = 1.0 + np.fft.ifft(slope * eta_hat).real
         dy = np.fft.ifft(1j * k * sinh * eta_hat).real
         w = froude - froude / (dx + 1j * dy)
         rows["x"][row] = (1.0 + mean) * xi + np.fft.ifft(-1j * np.sign(k) * cosh * eta_hat).real

@@ -18,7 +18,7 @@ import numpy as np
 import shapely
 from scipy.spatial import cKDTree
 
-from isph.kernels import kernel_value
+from isph.kernels import KERNELS, kernel_value
 from isph.walls import GAP
 from isph.theory import SOLITARY_THEORIES, SOLITARY_VELOCITIES
 
@@ -115,12 +115,12 @@ def _water_points(scene):
     from its bed to it (`_stretch_columns`)."""
     s, dr, L, H = scene, scene.numerics.dr, scene.tank.length, scene.tank.height
     X, Y = np.meshgrid((np.arange(round(L / dr)) + 0.5) * dr, (np.arange(round(H / dr)) + 0.5) * dr, indexing="ij")
-    eta = _wave_elevation(s, X)
-    water = shapely.contains_xy(open_tank(s), X, Y) & _wet(s, X, Y, eta)
+    eta, tank = _wave_elevation(s, X), open_tank(s)
+    water = shapely.contains_xy(tank, X, Y) & _wet(s, X, Y, eta)
     for b in s.porous:
         if b.holds_water:  # filled by `_pore_water` instead
             water &= ~b.contains(X, Y)
-    Y, stretch = _stretch_columns(water, X, Y, s.water.level + eta[:, 0], dr, open_tank(s).boundary)
+    Y, stretch = _stretch_columns(water, X, Y, s.water.level + eta[:, 0], dr, tank.boundary)
     return X[water], Y[water], stretch[water]
 
 
@@ -242,6 +242,12 @@ def lattice_mass(rho0, dr, h, kernel):
     k = np.arange(-reach, reach + 1) * dr
     r = np.hypot(*np.meshgrid(k, k))
     return rho0 / sum(kernel_value(kernel, float(rij), h) for rij in r.ravel())
+
+
+def cell_stretch(scene, m):
+    """Each particle's stretch, its cell's height over dr (`_stretch_columns`), from its mass."""
+    n = scene.numerics
+    return m / lattice_mass(scene.water.density, n.dr, n.h, KERNELS[n.kernel])
 
 
 def build_particles(scene, h, kernel):

@@ -118,7 +118,7 @@ def window_average(x, p, half_width):
 def particle_volume(blocks, x, y, dr, stretch=1.0):
     """The share of the medium a particle at each point stands for: ``stretch`` dr², or that over n
     inside a block whose pores hold the water (n of the medium is water there); ``stretch`` is the
-    particle's mass over the lattice's (`isph.particles`: a column stretched under a wave)."""
+    particle's mass over the lattice's (`isph.particles.cell_stretch`)."""
     fraction = np.ones(np.shape(x))
     for b in blocks:
         if b.holds_water:

@@ -12,7 +12,7 @@ import numpy as np
 from isph import checkpoint
 from isph.build import build
 from isph.output import Writer
-from isph.particles import lattice_mass
+from isph.particles import cell_stretch
 from isph.porous import particle_volume
 from isph.probes import probe_pressure
 from isph.runup import runup, sloping_faces
@@ -63,7 +63,7 @@ def _sample(writer, state):
     sc, P, nf = state.scene, state.particles, state.n_fluid
     x, y = P.x[:nf], P.y[:nf]
     dr, level = sc.numerics.dr, sc.water.level
-    stretch = P.m[:nf] / lattice_mass(sc.water.density, dr, state.h, state.kernel)  # isph.particles
+    stretch = cell_stretch(sc, P.m[:nf])
     volume = particle_volume(sc.porous, x, y, dr, stretch)
     height, position = (crest(x, y, dr, state.h, state.kernel, level, sc.wave_depth, volume) if sc.output.crest
                         else (np.nan, np.nan))

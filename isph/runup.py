@@ -36,5 +36,4 @@ def runup(faces, x, y, dr, level, stretch=1.0):
     lo, hi = np.minimum(a, b).min(axis=0) - REACH * dr, np.maximum(a, b).max(axis=0) + REACH * dr
     i = np.flatnonzero((x > lo[0]) & (x < hi[0]) & (y > lo[1]) & (y < hi[1]))
     wet = i[np.min(nearest_points(np.column_stack([x[i], y[i]]), a, b)[1], axis=1) < REACH * dr] if i.size else i
-    top = y + 0.5 * dr * np.broadcast_to(stretch, np.shape(y))
-    return float(top[wet].max()) - level if wet.size else np.nan
+    return float((y + 0.5 * dr * stretch)[wet].max()) - level if wet.size else np.nan

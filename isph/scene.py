@@ -538,7 +538,7 @@ def initial_speed(s):
         return 0.0
     a, d, g = s.initial.amplitude, s.wave_depth, s.water.gravity
     if s.initial.theory in SOLITARY_VELOCITIES:
-        return float(SOLITARY_VELOCITIES[s.initial.theory](0.0, d + a, 0.0, a, d, 0.0, g)[0][()])
+        return float(SOLITARY_VELOCITIES[s.initial.theory](0.0, d + a, 0.0, a, d, 0.0, g)[0])
     if s.initial.velocity == "paper":
         return a * math.sqrt(g / d)
     return math.sqrt(g * (d + a)) * a / (d + a)

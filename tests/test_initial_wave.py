@@ -7,7 +7,7 @@ import shapely
 
 from isph.analysis import reference_wave
 from isph.build import build
-from isph.particles import lattice_mass, open_tank
+from isph.particles import cell_stretch, open_tank
 from isph.porous import particle_volume
 from isph.scene import load_scene
 from isph.surface import surface_height
@@ -19,8 +19,7 @@ def laid_wave(theory, dr):
     scene = load_scene(EXACT, [f"initial.theory={theory}", f"numerics.dr={dr}"])
     state, _ = build(scene)
     P, nf = state.particles, state.n_fluid
-    stretch = P.m[:nf] / lattice_mass(scene.water.density, dr, state.h, state.kernel)
-    return scene, state, P.x[:nf], P.y[:nf], stretch
+    return scene, state, P.x[:nf], P.y[:nf], cell_stretch(scene, P.m[:nf])
 
 
 @pytest.mark.parametrize("theory", ["grimshaw", "euler"])
@@ -42,16 +41,16 @@ def test_each_column_keeps_its_particles_and_holds_the_waves_volume():
     lattice's, and their volumes add up to the water under the wave, d L + ∫η dx, to the midpoint
     rule's O(dr²) (measured 4e-8 of it; a lattice cut at the surface is off by up to dr²/2 a column)."""
     scene, _, x, y, stretch = laid_wave("grimshaw", 0.008)
-    lattice = load_scene(EXACT, ["numerics.dr=0.008"])
+    wave = reference_wave(scene)[0]
     dr, L, d = 0.008, scene.tank.length, scene.water.level
     columns = np.round(x / dr - 0.5).astype(int)
     n = np.bincount(columns)[columns]
     assert np.all(np.abs(stretch - 1.0) <= 0.5 / n + 1e-12)
     fine = np.linspace(0.0, L, 400001)
-    water = d * L + np.trapezoid(reference_wave(lattice)[0](fine, 0.0), fine)
+    water = d * L + np.trapezoid(wave(fine, 0.0), fine)
     assert np.sum(stretch) * dr * dr == pytest.approx(water, rel=1e-6)
     centres = (np.arange(round(L / dr)) + 0.5) * dr
-    assert x.size == np.sum(np.ceil((d + reference_wave(lattice)[0](centres, 0.0)) / dr - 0.5))  # the lattice's count
+    assert x.size == np.sum(np.ceil((d + wave(centres, 0.0)) / dr - 0.5))  # the lattice's count
 
 
 def test_over_a_sloping_bed_each_column_starts_on_the_bed():
@@ -63,7 +62,7 @@ def test_over_a_sloping_bed_each_column_starts_on_the_bed():
     state, _ = build(scene)
     P, nf, dr = state.particles, state.n_fluid, scene.numerics.dr
     x, y = P.x[:nf], P.y[:nf]
-    stretch = P.m[:nf] / lattice_mass(scene.water.density, dr, state.h, state.kernel)
+    stretch = cell_stretch(scene, P.m[:nf])
     (x0, y0), (x1, y1) = scene.solids[0].bed
     slope = np.unique(x[x > x0])
     lowest = [np.flatnonzero(x == c)[np.argmin(y[x == c])] for c in slope]
