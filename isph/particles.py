@@ -84,28 +84,49 @@ def _along(a, b, dr):
 
 
 def _boundary_rows(scene):
-    """(x, y, row) of the boundary particles: points about dr apart on the curves (row + ½) dr
-    outside the open tank's faces, row < BOUNDARY_ROWS, up to the tank's top, mitred at the
-    corners as the lattice's cells are: rows parallel to each face, which behind a face along
-    the lattice's lines are its cell centres. Two points closer than 3dr/4 (where two faces' rows
-    meet) become one, halfway; a point within round-off of a cell centre is put on it."""
+    """(x, y, row, share) of the boundary particles: points about dr apart on the curves
+    (row + ½) dr outside the open tank's faces, row < BOUNDARY_ROWS, up to the tank's top, mitred
+    at the corners as the lattice's cells are: rows parallel to each face, which behind a face
+    along the lattice's lines are its cell centres. Two points closer than 3dr/4 (where two faces'
+    rows meet) become one, halfway; a point within round-off of a cell centre is put on it. Each
+    point's share of its row (`_row_share`) weighs its mass."""
     dr, L, H = scene.numerics.dr, scene.tank.length, scene.tank.height
-    domain, points, rows = open_tank(scene), [], []
+    domain, points, rows, curves = open_tank(scene), [], [], []
     for row in range(BOUNDARY_ROWS):
         grown = domain.buffer((row + 0.5) * dr, join_style="mitre", mitre_limit=10.0)
         for ring in shapely.get_rings(shapely.get_parts(grown)):
             corners = shapely.get_coordinates(ring)
-            for a, b in zip(corners[:-1], corners[1:]):
-                points.append(_along(a, b, dr))
-                rows.append(np.full(len(points[-1]), row))
-    xy, row = np.concatenate(points), np.concatenate(rows)
+            along = np.concatenate([_along(a, b, dr) for a, b in zip(corners[:-1], corners[1:])])
+            points.append(along)
+            rows.append(np.full(len(along), row))
+            curves.append(np.full(len(along), len(curves)))
+    xy, row, curve = np.concatenate(points), np.concatenate(rows), np.concatenate(curves)
     cell = (np.round(xy / dr - 0.5) + 0.5) * dr
     xy = np.where(np.abs(xy - cell) < 1e-6 * dr, cell, xy)
     keep = (xy[:, 1] < H) & (np.abs(xy[:, 0] - 0.5 * L) < 0.5 * L + BOUNDARY_ROWS * dr)
     for i, j in sorted(cKDTree(xy).query_pairs(0.75 * dr)):  # where two faces' rows meet
         if keep[i] and keep[j]:
             xy[i], keep[j] = 0.5 * (xy[i] + xy[j]), False
-    return xy[keep, 0], xy[keep, 1], row[keep]
+    xy, row, curve = xy[keep], row[keep], curve[keep]
+    return xy[:, 0], xy[:, 1], row, _row_share(xy, curve, dr)
+
+
+def _row_share(xy, curve, dr):
+    """Each point's share of its row's length in spacings: half the way to each of its
+    neighbours along the curve, over dr (1 within round-off is 1, so that a row on the lattice's
+    cells weighs as the lattice does). A gap of 2 dr or more is where the row leaves the tank's
+    top; a point beside one counts its other neighbour twice. Where the rows of a slope and a flat
+    bed meet the merged points stand 1.25 dr apart: weighed as dr, the wall there was too light,
+    and still water over the toe moved at 25 mm/s (README, the numerical method)."""
+    share = np.ones(len(xy))
+    for c in np.unique(curve):
+        k = np.flatnonzero(curve == c)
+        gap = np.hypot(*(np.roll(xy[k], -1, axis=0) - xy[k]).T) / dr  # to the next point, cyclic
+        gap = np.where(gap < 2.0, gap, np.nan)
+        before, after = np.roll(gap, 1), gap
+        both = np.column_stack([np.where(np.isnan(before), after, before), np.where(np.isnan(after), before, after)])
+        share[k] = np.where(np.isnan(both).any(axis=1), 1.0, both.mean(axis=1))
+    return np.where(np.abs(share - 1.0) < 1e-6, 1.0, share)
 
 
 def _water_points(scene):
@@ -254,7 +275,7 @@ def build_particles(scene, h, kernel):
     """Lay out the particles of ``scene``, with the mass (4) and hydrostatic pressure."""
     X, Y, stretch = _water_points(scene)
     x_pores, y_pores = _pore_water(scene)
-    xb, yb, row = _boundary_rows(scene)
+    xb, yb, row, share = _boundary_rows(scene)
     order = np.lexsort((yb, xb, row > 0))  # walls, then dummies, each in the lattice's order
     xb, yb, kb = xb[order], yb[order], np.where(row[order] == 0, WALL, DUMMY).astype(np.int8)
     x = np.concatenate([X, x_pores, xb])
@@ -272,5 +293,6 @@ def build_particles(scene, h, kernel):
         parent[dummies] = walls[nearest]
     m = np.full(x.size, lattice_mass(scene.water.density, scene.numerics.dr, h, kernel))
     m[:X.size] *= stretch
+    m[X.size + x_pores.size:] *= share[order]
     return Particles(x=x, y=y, u=u, v=v, p=p, rho=np.full_like(x, scene.water.density), m=m,
                      kind=kind, parent=parent)

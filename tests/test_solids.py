@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from isph.kernels import KERNELS
-from isph.particles import DUMMY, FLUID, WALL, build_particles
+from isph.build import build
+from isph.kernels import KERNELS, kernel_value
+from isph.operators import density
+from isph.particles import DUMMY, FLUID, WALL, build_particles, lattice_mass
 from isph.runup import runup, sloping_faces
 from isph.scene import SceneError, load_scene, parse_scene
 
@@ -63,6 +65,29 @@ def test_no_two_particles_closer_than_half_a_spacing_and_no_water_inside_a_solid
     dummies = np.flatnonzero(P.kind == DUMMY)
     assert np.all(P.kind[P.parent[dummies]] == WALL)
     assert np.max(np.hypot(P.x[dummies] - P.x[P.parent[dummies]], P.y[dummies] - P.y[P.parent[dummies]])) < 3 * DR
+
+
+@pytest.mark.parametrize("run", [4.0, 19.85])  # the tests' 1:4 slope and the run-up case's beach
+def test_each_boundary_particle_weighs_its_share_of_its_row(run):
+    """Where the rows of the bed and a slope meet at its toe, the merged points stand about 1.25 dr
+    apart. Each boundary particle weighs its share of its row (`particles._row_share`), so the wall
+    there is about as dense as elsewhere: no fluid particle within 3 dr of the toe of still water
+    has ρ* under the free-surface threshold β ρ0 of (20) (lowest 0.987 ρ0 on 1:4, 0.993 on 1:19.85;
+    weighed as dr each, 0.943 and 0.953, and still water over the toe moved at 25 mm/s, README).
+    Rows on the lattice's cells weigh the lattice's mass, bit for bit."""
+    scene, _ = particles([{"bed": [[0.3, 0.0], [1.0, 0.7 / run]]}])
+    state, _ = build(scene)
+    P, nf, nr = state.particles, state.n_fluid, state.n_rows
+    state.neighbours.update(P.x, P.y)
+    pairs = state.neighbours.pairs
+    rho = np.empty(nr)
+    density(nr, P.m, kernel_value(state.kernel, 0.0, state.h), pairs.ptr, pairs.nbr, pairs.w, rho)
+    toe = np.hypot(P.x[:nf] - 0.3, P.y[:nf]) < 3 * DR
+    assert toe.sum() >= 4
+    assert rho[:nf][toe].min() >= scene.numerics.beta * scene.water.density
+    flat, Q = particles([])
+    m0 = lattice_mass(flat.water.density, DR, flat.numerics.h, KERNELS[flat.numerics.kernel])
+    assert np.all(Q.m[Q.kind != FLUID] == m0)
 
 
 @pytest.mark.parametrize("solid, words", [
