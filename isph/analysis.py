@@ -4,6 +4,7 @@ Reads only the files (through xarray); never the solver's state.
 """
 
 import numpy as np
+import shapely
 import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
@@ -106,6 +107,37 @@ def submerged_surface(ds, depth=3.0):
         top = level + np.interp(x, stations, eta)
         counts.append(int(np.count_nonzero(flagged & (y < top - depth * dr))))
     return {"time": ds["time"].values.tolist(), "count": counts, "depth_over_dr": depth}
+
+
+def bed_height(scene, x):
+    """The top of the highest solid under each x (the tank's bed, 0, where there is none)."""
+    dr, H = scene.numerics.dr, scene.tank.height
+    nodes = np.arange(int(np.ceil(scene.tank.length / dr)) + 1) * dr
+    bed = np.zeros(nodes.size)
+    verticals = shapely.linestrings(np.stack([np.column_stack([nodes, np.full(nodes.size, -dr)]),
+                                              np.column_stack([nodes, np.full(nodes.size, H)])], axis=1))
+    for solid in scene.solids:
+        cut = shapely.intersection(verticals, solid.shape)
+        bed = np.fmax(bed, np.where(shapely.is_empty(cut), np.nan, shapely.bounds(cut)[:, 3]))
+    return np.interp(x, nodes, bed)
+
+
+def speed_by_depth(ds, t, edges):
+    """The fluid's RMS and largest speed at output time ``t``, by the still water's depth over the
+    bed where each particle is (bands between ``edges``, m): where a beach at rest moves."""
+    sc = ds.attrs["scene"]
+    snap = ds.sel(time=t, method="nearest")
+    fluid = ds["kind"].values == 0
+    x = snap["x"].values[fluid]
+    speed = np.hypot(snap["u"].values[fluid], snap["v"].values[fluid])
+    depth = sc.water.level - bed_height(sc, x)
+    rows = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        band = speed[(depth >= lo) & (depth < hi)]
+        rows.append({"depth_from": lo, "depth_to": hi, "particles": int(band.size),
+                     "rms_speed": float(np.sqrt(np.mean(band ** 2))) if band.size else np.nan,
+                     "max_speed": float(band.max()) if band.size else np.nan})
+    return rows
 
 
 def inside_solids(ds):

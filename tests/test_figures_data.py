@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from isph.analysis import (inside_solids, open_result, profile, read_measured_surface, settled_level,
-                           submerged_surface, time_averaged_pressure)
+                           speed_by_depth, submerged_surface, time_averaged_pressure)
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "results"
@@ -471,5 +471,10 @@ def test_runup_page():
             100 * (float(r["runup_over_depth"]) / float(r["law_over_depth"]) - 1))
     beach = open_result(RESULTS / "runs" / "still_beach.nc")
     assert beach.attrs["status"] == "complete" and np.all(np.isfinite(beach["max_speed"].values))
+    end = float(beach["time"].values[-1])  # the page's table of speed by depth: every particle in one band,
+    bands = speed_by_depth(beach, end, [-np.inf, 0.02, 0.04, 0.08, np.inf])  # the fastest the sampled one
+    assert sum(b["particles"] for b in bands) == int(np.count_nonzero(beach["kind"].values == 0))
+    assert max(b["max_speed"] for b in bands if b["particles"]) == pytest.approx(  # fields are float32
+        float(beach["max_speed"].values[np.argmin(np.abs(beach["sample_time"].values - end))]), rel=1e-6)
     assert beach["runup"].values[0] == pytest.approx(0.0, abs=1e-12)
     assert np.nanmax(np.abs(beach["runup"].values)) < beach.attrs["scene"].numerics.dr
