@@ -115,17 +115,16 @@ def _row_share(xy, curve, dr):
     """Each point's share of its row's length in spacings: half the way to each of its
     neighbours along the curve, over dr (1 within round-off is 1, so that a row on the lattice's
     cells weighs as the lattice does). A gap of 2 dr or more is where the row leaves the tank's
-    top; a point beside one counts its other neighbour twice. Where the rows of a slope and a flat
+    top; a point beside one takes its other spacing alone. Where the rows of a slope and a flat
     bed meet the merged points stand 1.25 dr apart: weighed as dr, the wall there was too light,
     and still water over the toe moved at 25 mm/s (README, the numerical method)."""
     share = np.ones(len(xy))
     for c in np.unique(curve):
         k = np.flatnonzero(curve == c)
         gap = np.hypot(*(np.roll(xy[k], -1, axis=0) - xy[k]).T) / dr  # to the next point, cyclic
-        gap = np.where(gap < 2.0, gap, np.nan)
-        before, after = np.roll(gap, 1), gap
-        both = np.column_stack([np.where(np.isnan(before), after, before), np.where(np.isnan(after), before, after)])
-        share[k] = np.where(np.isnan(both).any(axis=1), 1.0, both.mean(axis=1))
+        pair = np.column_stack([np.roll(gap, 1), gap])  # to the point before and after
+        near = pair < 2.0
+        share[k] = np.where(near.any(axis=1), np.sum(pair * near, axis=1) / np.maximum(near.sum(axis=1), 1), 1.0)
     return np.where(np.abs(share - 1.0) < 1e-6, 1.0, share)
 
 
