@@ -64,6 +64,7 @@ HEADERS = {  # column: header with its units
     "runup_over_dr": "R / dr", "peak_over_depth": "greatest sample / d", "peak_error_percent": "greatest sample against the law (%)", "initial_condition_ratio": "crest / a, wave from (25)-(26)", "richardson_order": "p of the extrapolation (the exact case's)",
     "depth_band_cm": "still water depth (cm)", "rms_speed_mm_s": "RMS speed (mm/s)",
     "max_speed_mm_s": "largest speed (mm/s)", "within_5_mm_s": "≤ 5 mm/s",
+    "A": "shifting coefficient A",
 }
 
 

@@ -12,7 +12,7 @@ cases:                       # run name: scene file
   porous_dam_break: data/scenes/porous_dam_break.toml   # Liu et al. (1999): against an experiment
   porous_filling: data/scenes/porous_filling.toml       # water into a dry porous box
   dam_break: data/scenes/dam_break.toml                 # the speed peer's dam break, against Martin & Moyce (1952)
-  paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a Goring paddle
+  paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a piston paddle
   runup: data/scenes/runup.toml                         # run-up on a 1:19.85 beach, H/d = 0.04 (Synolakis 1987)
   runup_low:                 # H/d = 0.02, its crest L = arccosh(√20)/γ = 3.56 m before the toe
     scene: data/scenes/runup.toml
@@ -144,11 +144,14 @@ sweeps:
     cases: [paddle_solitary]
     key: numerics.dr
     values: [0.02, 0.005]  # the case is at 0.01 m, the bar's spacing
-  paddle_motion:             # the paddle moved under the Euler wave (the paddle page: where the height goes)
+  paddle_motion:             # the paddle moved by Goring's motion, under (25) (the paddle page: where the height goes)
     cases: [paddle_solitary]
     key: paddle.motion
-    values: [euler]
-    overrides: ["numerics.t_end=3.3"]  # its crest passes mid-stroke 0.15 s later than Goring's, and 3 m at 3.03 s
+    values: [goring]
+  paddle_shifting:           # the shifting coefficient A of the paddle's wave (the paddle page: the case is at A = 4)
+    cases: [paddle_solitary]
+    key: numerics.shifting_coefficient
+    values: [2.0, 3.0, 5.0, 6.0]
   propagation:               # the Euler wave carried 4 m over a flat bed, past where the validation stops
     cases: [solitary_exact]
     key: tank.length

@@ -15,7 +15,7 @@ cases:
     scene: data/scenes/porous_filling.toml
     overrides: ["numerics.dr=0.005"]
   dam_break: data/scenes/dam_break.toml
-  paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a Goring paddle
+  paddle_solitary: data/scenes/paddle_solitary.toml     # the rigid case's wave made by a piston paddle
   runup: data/scenes/runup.toml
   runup_low:
     scene: data/scenes/runup.toml
@@ -75,11 +75,14 @@ sweeps:
     cases: [paddle_solitary]
     key: numerics.dr
     values: [0.01]         # the case is at 0.02 m; 0.01 m is the bar's spacing
-  paddle_motion:             # the paddle moved under the Euler wave (the paddle page: where the height goes)
+  paddle_motion:             # the paddle moved by Goring's motion, under (25) (the paddle page: where the height goes)
     cases: [paddle_solitary]
     key: paddle.motion
-    values: [euler]
-    overrides: ["numerics.t_end=3.3"]  # its crest passes mid-stroke 0.15 s later than Goring's, and 3 m at 3.03 s
+    values: [goring]
+  paddle_shifting:           # the shifting coefficient A of the paddle's wave (the paddle page: the case is at A = 4)
+    cases: [paddle_solitary]
+    key: numerics.shifting_coefficient
+    values: [2.0, 3.0, 5.0, 6.0]
   propagation:               # the Euler wave carried 4 m over a flat bed, past where the validation stops
     cases: [solitary_exact]
     key: tank.length

@@ -354,8 +354,9 @@ def test_dam_break_front():
 
 
 PADDLE_RUNS = ["paddle_solitary", "paddle_dt__paddle_solitary__0.0005", "paddle_no_shifting__paddle_solitary__0.001",
-               "paddle_no_shifting__paddle_solitary__0.0005", "paddle_motion__paddle_solitary__euler"]  # the page's variants
+               "paddle_no_shifting__paddle_solitary__0.0005", "paddle_motion__paddle_solitary__goring"]  # the page's variants
 PADDLE_SPACINGS = sorted(p.stem for p in (RESULTS / "runs").glob("paddle_dr__*.nc"))  # and its spacings
+PADDLE_COEFFICIENTS = sorted(p.stem for p in (RESULTS / "runs").glob("paddle_shifting__*.nc"))  # and its A
 
 
 def test_the_paddle_spacings_are_there():
@@ -366,7 +367,17 @@ def test_the_paddle_spacings_are_there():
     assert len(spacings) >= 2 and 0.01 in spacings
 
 
-@pytest.mark.parametrize("name", PADDLE_RUNS + PADDLE_SPACINGS)
+def test_the_paddle_coefficients_are_there():
+    """The paddle page's shifting-coefficient section: the case's A with others below and above it,
+    all at the case's spacing."""
+    scenes = [open_result(RESULTS / "runs" / f"{n}.nc").attrs["scene"] for n in ["paddle_solitary", *PADDLE_COEFFICIENTS]]
+    case = scenes[0].numerics.shifting_coefficient
+    coefficients = [s.numerics.shifting_coefficient for s in scenes[1:]]
+    assert min(coefficients) < case < max(coefficients) and len(set(coefficients)) == len(coefficients)
+    assert {s.numerics.dr for s in scenes} == {scenes[0].numerics.dr}
+
+
+@pytest.mark.parametrize("name", PADDLE_RUNS + PADDLE_SPACINGS + PADDLE_COEFFICIENTS)
 def test_paddle_page(name):
     """The paddle page, each of its runs: the paddle moves forward only and ends at its wave's
     stroke (`paddle_stroke`, to 0.2 %); the crest passes the gauges in order; the celerity is the
@@ -385,8 +396,11 @@ def test_paddle_page(name):
     assert np.all(np.isfinite(ds["paddle_force"].values))
     v = summary(name)["paddle"]
     _, crest, crest_x = travelling_crest(ds, sc.paddle.height)  # the page's crest against position, to within
-    reach = min(max(sc.output.gauges), sc.tank.length - WALL_CLEARANCE) - v["celerity"] * sc.output.interval
-    assert crest.size and np.all(np.isfinite(crest)) and crest_x.max() >= reach  # a sample of the last gauge
+    # a sample of the last gauge: one sample's travel, plus the spacing by which the fitted crest of a
+    # particle surface can jump between samples (`isph.surface.crest`)
+    reach = (min(max(sc.output.gauges), sc.tank.length - WALL_CLEARANCE) - v["celerity"] * sc.output.interval
+             - sc.numerics.dr)
+    assert crest.size and np.all(np.isfinite(crest)) and crest_x.max() >= reach
     assert np.all(np.diff(v["arrival"]) > 0) and v["gauge_x"] == sc.output.gauges
     t, crest_x = ds["sample_time"].values, ds["crest_x"].values
     run = (t >= v["arrival"][0] - 1e-9) & (t <= v["arrival"][-1] + 1e-9)  # the crest's samples between the gauges
