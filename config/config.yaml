@@ -273,14 +273,14 @@ sweeps:
     cases: [porous_dam_break]
     key: numerics.dr
     values: [0.0025]
-  pores_beta:                # Engelund's quadratic coefficient, around the scene's 2.2 (van Gent's 1.1)
+  pores_beta:                # Engelund's quadratic coefficient, around the scene's 1.2: van Gent's 1.1 and 2.2
     cases: [porous_dam_break]
     key: porous.beta
-    values: [1.1, 3.3]
-  pores_alpha:               # Engelund's linear coefficient: van Gent's 1000 for the scene's 200
+    values: [1.1, 2.2]
+  pores_alpha:               # Engelund's linear coefficient, around the scene's 2500: van Gent's 1000 and 5000
     cases: [porous_dam_break]
     key: porous.alpha
-    values: [1000]
+    values: [1000, 5000]
   pores_law:                 # the paper's (18)-(19) from the same grains
     cases: [porous_dam_break]
     key: porous.law
