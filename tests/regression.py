@@ -47,15 +47,21 @@ def coarse_scene(path, sets):
         return load_scene(path, sets)
 
 
-def blas_architecture():
-    """The OpenBLAS kernels in use (e.g. 'SkylakeX'): other kernels round otherwise."""
-    return ",".join(sorted({i.get("architecture", "?") for i in threadpool_info() if i["user_api"] == "blas"}))
+def machine():
+    """The OpenBLAS kernels in use and the processor that Numba compiles for (e.g. 'Haswell on
+    znver3'): either may round otherwise (the kernels' and the compiled loops' vector widths set
+    the order of their sums)."""
+    import numba  # noqa: F401  (it sets up LLVM's view of the host)
+    from llvmlite import binding
+
+    blas = ",".join(sorted({i.get("architecture", "?") for i in threadpool_info() if i["user_api"] == "blas"}))
+    return f"{blas} on {binding.get_host_cpu_name()}"
 
 
 def compute(path, sets):
     """Fields after STEPS steps (the run's own time step, (21)) and the iterations of each step."""
-    scene = coarse_scene(path, sets)
-    with threadpool_limits(1, user_api="blas"):
+    with threadpool_limits(1, user_api="blas"):  # the scene's set-up uses BLAS too (the paddle's motion)
+        scene = coarse_scene(path, sets)
         state, stepper = build(scene)
         iterations = []
         for _ in range(STEPS):
@@ -72,7 +78,7 @@ def write():
         stale.unlink()
     for name, (path, sets) in cases().items():
         data = compute(path, sets)
-        np.savez_compressed(STORE / f"{name}.npz", blas=np.str_(blas_architecture()), **data)
+        np.savez_compressed(STORE / f"{name}.npz", machine=np.str_(machine()), **data)
         print(f"{name}: {data['x'].size} particles at dr = {data['dr']:g} m, PPE iterations "
               f"{data['ppe_iterations'].sum()} over {STEPS} steps")
 
