@@ -74,7 +74,9 @@ def _babenko(epsilon):
         f2 = 1.0 + 1.5 * np.sum((1.0 + c_eta) * eta**2) / mass  # F² = 1 + 3 (potential energy)/mass
         linear = f2 * symbol - 1.0
         nonlinear = 0.5 * symbol * np.fft.fft(eta**2) + np.fft.fft(eta * c_eta)
-        weight = (np.vdot(eta_hat, linear * eta_hat) / np.vdot(eta_hat, nonlinear)).real ** 2
+        # Summed by NumPy, not BLAS's vdot, whose sum changes with its thread count (README, The
+        # regression benchmark)
+        weight = (np.sum(eta_hat.conj() * linear * eta_hat) / np.sum(eta_hat.conj() * nonlinear)).real ** 2
         new = np.fft.ifft(weight * nonlinear / linear).real
         new *= epsilon / new.max()
         change = np.max(np.abs(new - eta))

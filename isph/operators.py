@@ -123,23 +123,6 @@ def corrected_pressure_acceleration(rows, m, volume, rho0, p, p_surface, close2,
         ay[i] = -sy / rho0 - ry / rho0**2
 
 
-@pjit
-def wet_walls(first, last, surface, reach2, x, y, ptr, nbr, wet):
-    """Marks the wall particles first..last-1 that the corrected gradient sums over: those that
-    (20) does not flag free surface, and those it does that have a fluid particle not flagged
-    within √reach2. (20) flags a wall particle with air in its kernel, and a fluid particle that
-    sits on it away from the surface would otherwise feel no wall below it (README, Known limits:
-    the film)."""
-    for i in prange(first, last):
-        w = not surface[i]
-        for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
-            if w:
-                break
-            j = np.uint32(nbr[k])
-            w = j < first and not surface[j] and (x[j] - x[i]) ** 2 + (y[j] - y[i]) ** 2 < reach2
-        wet[i] = w
-
-
 def mirror_dummy_pressure(p, parent, y, rho0, g, first_dummy):
     """A dummy particle takes its wall particle's pressure plus the hydrostatic step between them."""
     d = np.arange(first_dummy, p.size)

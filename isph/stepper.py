@@ -110,10 +110,9 @@ def corrected_corrector(s):
     """(10) with the kernel-corrected gradient (`operators.corrected_pressure_acceleration`) over
     the fluid and the wet wall and dummy particles, then (12), (13). A wall particle that is free
     surface by (20) stands for wall beside air: it and its dummies are left out, so that the
-    fluid at the waterline is not pushed by the surface pressure of dry wall above it, unless
-    water that is not surface is within dr of it (`operators.wet_walls`)."""
+    fluid at the waterline is not pushed by the surface pressure of dry wall above it."""
     P, nf, nr, wet, pairs = s.particles, s.n_fluid, s.n_rows, s.wet, s.neighbours.pairs
-    operators.wet_walls(nf, nr, s.surface, s.scene.numerics.dr ** 2, s.xs, s.ys, pairs.ptr, pairs.nbr, wet)
+    wet[nf:nr] = ~s.surface[nf:nr]
     wet[nr:] = wet[P.parent[nr:]]
     close2 = (CLOSE_PAIR * s.scene.numerics.dr) ** 2 * (s.scene.water.density / s.rest_density)  # spacing² ∝ 1/n̄
     operators.corrected_pressure_acceleration(nf, P.m, P.m / P.rho, s.scene.water.density, P.p, s.surface_pressure,

@@ -60,8 +60,8 @@ def machine():
 
 def compute(path, sets):
     """Fields after STEPS steps (the run's own time step, (21)) and the iterations of each step."""
-    with threadpool_limits(1, user_api="blas"):  # the scene's set-up uses BLAS too (the paddle's motion)
-        scene = coarse_scene(path, sets)
+    scene = coarse_scene(path, sets)
+    with threadpool_limits(1, user_api="blas"):
         state, stepper = build(scene)
         iterations = []
         for _ in range(STEPS):

@@ -11,7 +11,7 @@ from isph.build import build
 from isph.kernels import kernel_value
 from isph.neighbours import Grid, find_pairs
 from isph.operators import (corrected_pressure_acceleration, density, position_divergence,
-                            pressure_acceleration, wet_walls)
+                            pressure_acceleration)
 from isph.particles import lattice_mass
 from isph.pressure import PressureSolver, assemble
 from isph.scene import load_scene
@@ -118,29 +118,6 @@ def test_corrected_gradient_leaves_out_the_particles_that_are_not_wet():
     corrected_pressure_acceleration(n, m, m / rho, RHO0, p, 0.0, np.full(n, CLOSE2), stepper.CLOSE_PAIR_RAMP, x, y, wet,
                                     pairs.ptr, pairs.nbr, pairs.gx, pairs.gy, ax, ay)
     assert ay[wet] == pytest.approx(9.8, rel=1e-9)
-
-
-def test_a_flagged_wall_particle_is_wet_only_under_water_that_is_not_surface():
-    """The lattice's three lowest rows stand for wall, all of it flagged free surface, under water
-    whose left half is flagged too (a film): a wall particle is wet where an unflagged fluid
-    particle is within dr of it, and so is every wall particle that is not flagged."""
-    x, y, _, _, _ = lattice()
-    order = np.argsort(y < 3 * DR, kind="stable")  # the fluid first, as the stepper orders them
-    x, y = x[order], y[order]
-    nf, n = int(np.sum(y > 3 * DR)), x.size
-    y[nf:] += 0.2 * DR  # the top wall row 0.8 dr under the water, the next 1.8 dr
-    pairs = find_pairs(x, y, H, 0, Grid.covering(-0.05, -0.05, 0.45, 0.45, 2 * H))
-    surface = np.ones(n, bool)
-    surface[:nf] = x[:nf] < 0.2
-    wet = np.ones(n, bool)
-    wet_walls(nf, n, surface, DR**2, x, y, pairs.ptr, pairs.nbr, wet)
-    d2 = (x[nf:, None] - x[None, :nf]) ** 2 + (y[nf:, None] - y[None, :nf]) ** 2
-    under = np.any((d2 < DR**2) & ~surface[None, :nf], axis=1)
-    assert 0 < under.sum() < n - nf
-    assert np.array_equal(wet[nf:], under)
-    surface[nf:] = False
-    wet_walls(nf, n, surface, DR**2, x, y, pairs.ptr, pairs.nbr, wet)
-    assert wet[nf:].all()
 
 
 def close_pair(gap):
