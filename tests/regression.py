@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from llvmlite import binding
 from threadpoolctl import threadpool_info, threadpool_limits
 
 from isph.build import build
@@ -51,9 +52,6 @@ def machine():
     """The OpenBLAS kernels in use and the processor that Numba compiles for (e.g. 'Haswell on
     znver3'): either may round otherwise (the kernels' and the compiled loops' vector widths set
     the order of their sums)."""
-    import numba  # noqa: F401  (it sets up LLVM's view of the host)
-    from llvmlite import binding
-
     blas = ",".join(sorted({i.get("architecture", "?") for i in threadpool_info() if i["user_api"] == "blas"}))
     return f"{blas} on {binding.get_host_cpu_name()}"
 
