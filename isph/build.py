@@ -7,7 +7,7 @@ from isph import paddle, porous, shifting, stepper, walls
 from isph.health import Health, health_check
 from isph.kernels import KERNELS
 from isph.neighbours import Grid, NeighbourList
-from isph.particles import DUMMY, FLUID, build_particles
+from isph.particles import DUMMY, FLUID, build_particles, wall_normals
 from isph.pressure import PressureSolver
 from isph.state import State
 
@@ -30,6 +30,7 @@ def stages_for(scene):
         (stepper.neighbours_predicted, True),
         (porous.pore_density, pores),
         (stepper.density_and_surface, True),
+        (walls.free_slip, numerics.wall_velocity == "slip"),
         (stepper.pressure_solve, True),
         (porous.interface_pressure, has_porous and interface == "paper"),
         (porous.averaged_interface_pressure, has_porous and interface == "averaged"),
@@ -72,6 +73,8 @@ def build(scene):
         surface=np.zeros(P.n, bool), rest_density=np.full(P.n, scene.water.density),
         expansion=np.zeros(P.n), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
         wet=np.ones(P.n, bool), walls=walls.WallContact.of(scene) if numerics.wall_contact else None,
+        free_slip=walls.FreeSlip(*wall_normals(scene, P.x[n_fluid:n_rows], P.y[n_fluid:n_rows]).T)
+        if numerics.wall_velocity == "slip" else None,
         porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None,
         shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None,
         paddle=paddle.Paddle.of(scene, P) if scene.paddle.motion != "none" else None)

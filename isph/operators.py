@@ -123,6 +123,30 @@ def corrected_pressure_acceleration(rows, m, volume, rho0, p, p_surface, close2,
         ay[i] = -sy / rho0 - ry / rho0**2
 
 
+@pjit
+def add_free_slip(first, rows, nx, ny, ptr, nbr, w, u, v):
+    """Add to the velocity of the wall particles first..rows-1 (unit normals ``nx``, ``ny`` into
+    the water, indexed from ``first``) the part along their face of their fluid neighbours'
+    (j < first) Shepard average Σ_j u_j W_ij / Σ_j W_ij."""
+    for i in prange(first, rows):
+        sw = 0.0
+        su = 0.0
+        sv = 0.0
+        for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
+            j = np.uint32(nbr[k])
+            if j < first:
+                sw += w[k]
+                su += w[k] * u[j]
+                sv += w[k] * v[j]
+        if sw > 0.0:
+            su /= sw
+            sv /= sw
+            a, b = nx[i - first], ny[i - first]
+            normal = su * a + sv * b
+            u[i] += su - normal * a
+            v[i] += sv - normal * b
+
+
 def mirror_dummy_pressure(p, parent, y, rho0, g, first_dummy):
     """A dummy particle takes its wall particle's pressure plus the hydrostatic step between them."""
     d = np.arange(first_dummy, p.size)

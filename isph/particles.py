@@ -20,7 +20,7 @@ from scipy.spatial import cKDTree
 
 from isph.kernels import KERNELS, kernel_value
 from isph.porous import height_in_pores, pore_height
-from isph.walls import GAP
+from isph.walls import GAP, nearest_points
 from isph.theory import SOLITARY_THEORIES, SOLITARY_VELOCITIES
 
 FLUID, WALL, DUMMY = 0, 1, 2
@@ -262,6 +262,20 @@ def initial_fields(scene, x, y):
     u, v = (np.where(moving, c, 0.0) for c in _initial_velocity(scene, x, y, eta))
     p = scene.water.density * scene.water.gravity * np.maximum(scene.water.level - y, 0.0)
     return u, v, p
+
+
+def wall_normals(scene, x, y):
+    """The unit normal into the water at each wall particle (x, y): towards its nearest points on
+    the open tank's faces, the face's foot along a face and, at a corner, the mean of the two
+    faces' (the corner's bisector: the rows behind it are mitred)."""
+    rings = [shapely.get_coordinates(r) for r in shapely.get_rings(shapely.get_parts(open_tank(scene)))]
+    a = np.concatenate([r[:-1] for r in rings])
+    b = np.concatenate([r[1:] for r in rings])
+    p = np.column_stack([x, y])
+    nearest, distance = nearest_points(p, a, b)
+    closest = distance <= distance.min(axis=1, keepdims=True) + 1e-9 * scene.numerics.dr
+    normal = np.sum(np.where(closest[..., None], (nearest - p[:, None, :]) / distance[..., None], 0.0), axis=1)
+    return normal / np.hypot(*normal.T)[:, None]
 
 
 @lru_cache(maxsize=16)

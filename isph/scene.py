@@ -209,6 +209,9 @@ class Numerics:
     pressure_gradient: str = _spec("the pressure gradient of (10): Shao & Lo's symmetric form, or the "
                                    "kernel-corrected form over the wet particles (Bonet & Lok 1999)",
                                    "corrected", choices=("symmetric", "corrected"))
+    wall_velocity: str = _spec("the wall particles' velocity in the PPE's ∇·u* (11): their own, or their own "
+                               "plus their fluid neighbours' along the face (a free-slip wall: isph.walls.free_slip)",
+                               "slip", choices=("own", "slip"))
     wall_contact: bool = _spec("hold fluid particles dr/4 inside the tank walls (the wall_contact stage)", True)
     shifting: bool = _spec("Fickian particle shifting with its free-surface treatment and Taylor velocity "
                            "correction (Lind et al. 2012; Skillen et al. 2013; the shifting stage)", False)

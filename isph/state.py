@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from isph.pressure import PressureSolver
     from isph.scene import Scene
     from isph.shifting import Shifting
-    from isph.walls import WallContact
+    from isph.walls import FreeSlip, WallContact
 
 
 @dataclass
@@ -43,7 +43,7 @@ class State:
     health: Health
     xs: np.ndarray  # r*, u* of (6)-(7), all particles
     ys: np.ndarray
-    us: np.ndarray
+    us: np.ndarray  # a wall particle's: its own velocity, and in the pressure solve its slip (isph.walls.free_slip)
     vs: np.ndarray
     ax: np.ndarray  # acceleration: viscous in the predictor, pressure in the corrector
     ay: np.ndarray
@@ -54,6 +54,7 @@ class State:
     div_r_rest: np.ndarray  # ∇·r* of the fluid with V_j = m_j/ρ0 (the interior test)
     wet: np.ndarray  # particles the corrected gradient sums over (isph.stepper.corrected_corrector)
     walls: WallContact | None = None
+    free_slip: FreeSlip | None = None
     porous: PorousBed | None = None
     shifting: Shifting | None = None
     paddle: Paddle | None = None

@@ -1,5 +1,6 @@
 """Solids hold the water back: fluid particles are kept at least dr/4 outside every solid, the
-tank's walls and each of the scene's solids alike.
+tank's walls and each of the scene's solids alike; and the walls slip, as the pressure solve sees
+them (`free_slip`).
 
 Near the free surface wall and fluid particles both carry the surface pressure, and the pressure
 alone does not stop a particle from crossing a wall (README, the numerical method)."""
@@ -8,6 +9,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
+
+from isph import operators
 
 GAP = 0.25  # / dr: the least distance a fluid particle keeps from a face
 
@@ -103,3 +106,25 @@ def wall_contact(s):
     for faces in contact.solids:
         held |= faces.hold(x, y, u, v, gap)
     contact.held = int(np.count_nonzero(held))
+
+
+@dataclass(frozen=True)
+class FreeSlip:
+    """The wall particles' unit normals into the water (`isph.particles.wall_normals`), in the
+    order of the wall rows n_fluid..n_rows-1."""
+
+    nx: np.ndarray
+    ny: np.ndarray
+
+
+def free_slip(s):
+    """u* of the wall and dummy particles as the PPE's ∇·u* (11) sees it: the wall's own velocity
+    plus its fluid neighbours' along the face, a wall that does not brake the water sliding over
+    it (the no-slip of the viscous term reads the wall's own velocity, not this). At rest in the
+    PPE, a wall under a film of water one or two particles deep gives ∇·u* ≠ 0 wherever the film's
+    cover of its kernel changes along the face, and the pressure that answers it brakes the film
+    (README, the numerical method)."""
+    P, nf, nr, pairs = s.particles, s.n_fluid, s.n_rows, s.neighbours.pairs
+    operators.add_free_slip(nf, nr, s.free_slip.nx, s.free_slip.ny, pairs.ptr, pairs.nbr, pairs.w, s.us, s.vs)
+    s.us[nr:] = s.us[P.parent[nr:]]
+    s.vs[nr:] = s.vs[P.parent[nr:]]

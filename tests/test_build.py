@@ -7,10 +7,10 @@ import pytest
 from isph.build import build, stages_for
 from isph.scene import load_scene
 
-RIGID = ["predictor", "drift", "neighbours_predicted", "density_and_surface",
+RIGID = ["predictor", "drift", "neighbours_predicted", "density_and_surface", "free_slip",
          "pressure_solve", "corrected_corrector", "wall_contact", "health_check"]
 POROUS = ["porous_media", "predictor", "porous_drag", "interface_velocity", "drift",
-          "neighbours_predicted", "density_and_surface", "pressure_solve", "interface_pressure",
+          "neighbours_predicted", "density_and_surface", "free_slip", "pressure_solve", "interface_pressure",
           "corrected_corrector", "wall_contact", "health_check"]
 NO_INTERFACE = [s for s in POROUS if s not in ("interface_velocity", "interface_pressure")]
 
@@ -44,6 +44,7 @@ STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("solitary_rigid", ("numerics.pressure_gradient=symmetric",)):
         [s if s != "corrected_corrector" else "corrector" for s in RIGID],
     ("solitary_rigid", ("numerics.wall_contact=false",)): [s for s in RIGID if s != "wall_contact"],
+    ("solitary_rigid", ("numerics.wall_velocity=own",)): [s for s in RIGID if s != "free_slip"],
     ("solitary_porous", ("interface.model=none",)): NO_INTERFACE,
     ("solitary_porous", ("interface.model=averaged",)):
         NO_INTERFACE[:NO_INTERFACE.index("pressure_solve") + 1] + ["averaged_interface_pressure"]

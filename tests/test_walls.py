@@ -7,7 +7,8 @@ import pytest
 from isph.build import build
 from isph.health import Unstable, health_check
 from isph.scene import parse_scene
-from isph.walls import wall_contact
+from isph.particles import WALL, wall_normals
+from isph.walls import free_slip, wall_contact
 
 DR = 0.01
 GAP = DR / 4
@@ -15,10 +16,9 @@ GAP = DR / 4
 
 def tank_with_a_block():
     """A 0.6 m tank, 0.1 m of water, a block 0.2 ≤ x ≤ 0.3, 0 ≤ y ≤ 0.06 standing on the bed."""
-    state, _ = build(parse_scene({"tank": {"length": 0.6, "height": 0.3}, "water": {"level": 0.1},
-                                  "solids": [{"x0": 0.2, "x1": 0.3, "y0": 0.0, "y1": 0.06}],
-                                  "numerics": {"dr": DR, "t_end": 0.1}}))
-    return state
+    return parse_scene({"tank": {"length": 0.6, "height": 0.3}, "water": {"level": 0.1},
+                        "solids": [{"x0": 0.2, "x1": 0.3, "y0": 0.0, "y1": 0.06}],
+                        "numerics": {"dr": DR, "t_end": 0.1}})
 
 
 def place(state, points, velocities):
@@ -39,7 +39,7 @@ def place(state, points, velocities):
     ((0.25, 0.06 + 0.5 * GAP), (0.0, 0.2), (0.25, 0.06 + GAP), (0.0, 0.2)),  # in the gap, moving away
 ])
 def test_a_particle_at_a_block_is_held_outside_its_nearest_open_face(point, velocity, held_at, held_velocity):
-    state = tank_with_a_block()
+    state, _ = build(tank_with_a_block())
     (i,) = place(state, [point], [velocity])
     wall_contact(state)
     P = state.particles
@@ -49,7 +49,7 @@ def test_a_particle_at_a_block_is_held_outside_its_nearest_open_face(point, velo
 
 
 def test_a_particle_clear_of_every_solid_is_left_alone_and_the_tank_walls_still_hold():
-    state = tank_with_a_block()
+    state, _ = build(tank_with_a_block())
     k = place(state, [(0.1, 0.05), (0.001, 0.05), (0.5999, 0.001)], [(0.1, 0.1), (-0.2, 0.0), (0.3, -0.2)])
     wall_contact(state)
     P = state.particles
@@ -60,7 +60,7 @@ def test_a_particle_clear_of_every_solid_is_left_alone_and_the_tank_walls_still_
 
 
 def test_the_health_check_names_the_solid_a_particle_entered():
-    state = tank_with_a_block()
+    state, _ = build(tank_with_a_block())
     place(state, [(0.25, 0.03)], [(0.0, 0.0)])
     with pytest.raises(Unstable, match=r"particle 0 at \(0\.2500, 0\.0300\) m is inside solids\[0\]"):
         health_check(state)
@@ -105,3 +105,59 @@ def test_the_health_check_names_the_polygon_a_particle_entered():
     place(state, [(0.15, 0.01)], [(0.0, 0.0)])
     with pytest.raises(Unstable, match=r"is inside solids\[1\]"):
         health_check(state)
+
+
+def test_each_wall_particle_has_the_normal_of_its_face_or_its_corner():
+    """Along the bed and the slope the face's normal; at the tank's corner and a block's, the
+    corner's bisector (the wall rows are mitred there)."""
+    scene = parse_scene({"tank": {"length": 1.0, "height": 0.3}, "water": {"level": 0.1},
+                         "solids": [{"bed": [[0.5, 0.0], [1.0, 0.05]]}, {"x0": 0.2, "x1": 0.3, "y0": 0.0, "y1": 0.06}],
+                         "numerics": {"dr": DR, "t_end": 0.1}})
+    P = build(scene)[0].particles
+    walls = np.flatnonzero(P.kind == WALL)
+    normals = wall_normals(scene, P.x[walls], P.y[walls])
+    slope = np.arctan(0.05 / 0.5)
+    r = 0.5 * np.sqrt(2.0)
+    for point, normal in [((0.1, -0.005), (0.0, 1.0)), ((0.75, 0.025), (-np.sin(slope), np.cos(slope))),
+                          ((-0.005, -0.005), (r, r)), ((0.195, 0.065), (-r, r)), ((0.25, 0.065), (0.0, 1.0))]:
+        k = np.argmin(np.hypot(P.x[walls] - point[0], P.y[walls] - point[1]))
+        assert normals[k] == pytest.approx(normal, abs=1e-9), point
+
+
+def test_the_walls_slip_under_the_fluid_in_the_pressure_solve():
+    """A wall particle takes its fluid neighbours' velocity along its face, none across it, and
+    its dummies take the wall particle's: a uniform flow (u, v) gives (u, 0) to the bed, (0, v) to
+    the side walls."""
+    state, _ = build(tank_with_a_block())
+    P, nf, nr = state.particles, state.n_fluid, state.n_rows
+    state.us[:nf], state.vs[:nf] = 0.3, -0.2
+    free_slip(state)
+    pairs = state.neighbours.pairs
+    wet = np.zeros(P.n, bool)  # within a fluid particle's kernel support
+    wet[pairs.nbr[:pairs.ptr[nf]][pairs.w[:pairs.ptr[nf]] > 0]] = True
+    bed = np.flatnonzero(wet & (P.kind == WALL) & (P.y < 0) & (P.x > 0.02) & (P.x < 0.18))
+    left = np.flatnonzero(wet & (P.kind == WALL) & (P.x < 0) & (P.y > 0.02))
+    assert bed.size and left.size
+    assert state.us[bed] == pytest.approx(0.3) and state.vs[bed] == pytest.approx(0.0, abs=1e-12)
+    assert state.us[left] == pytest.approx(0.0, abs=1e-12) and state.vs[left] == pytest.approx(-0.2)
+    dummies = np.arange(nr, P.n)
+    assert np.array_equal(state.us[dummies], state.us[P.parent[dummies]])
+    assert not np.any(state.us[~wet & (P.kind == WALL)])  # no fluid neighbour: the wall's own, at rest
+
+
+def test_a_film_sliding_over_a_flat_bed_keeps_its_momentum():
+    """Two rows of water, 0.5 m long, sliding at 0.6 m/s over the bed without viscosity: the bed
+    pushes only upwards, so Σ m u holds. Tolerance 1 % of it over 0.5 s: the corrected gradient of
+    (10) is not a pair force and conserves momentum only to its consistency error (0.15 % measured;
+    with the walls at rest in the pressure solve the film lost 6 % by 0.5 s and 51 % by 1 s: README,
+    the numerical method)."""
+    scene = parse_scene({"tank": {"length": 2.0, "height": 0.3}, "water": {"level": 0.0, "viscosity": 0.0},
+                         "water_blocks": [{"x0": 0.5, "x1": 1.0, "y0": 0.0, "y1": 2 * DR}],
+                         "numerics": {"dr": DR, "dt": 0.001, "t_end": 0.5}})
+    state, stepper = build(scene)
+    P, nf = state.particles, state.n_fluid
+    P.u[:nf] = 0.6
+    momentum = np.sum(P.m[:nf] * P.u[:nf])
+    for _ in range(500):
+        stepper.step(0.001)
+    assert np.sum(P.m[:nf] * P.u[:nf]) == pytest.approx(momentum, rel=0.01)
