@@ -16,9 +16,10 @@ GAP = DR / 4
 
 def tank_with_a_block():
     """A 0.6 m tank, 0.1 m of water, a block 0.2 ≤ x ≤ 0.3, 0 ≤ y ≤ 0.06 standing on the bed."""
-    return parse_scene({"tank": {"length": 0.6, "height": 0.3}, "water": {"level": 0.1},
-                        "solids": [{"x0": 0.2, "x1": 0.3, "y0": 0.0, "y1": 0.06}],
-                        "numerics": {"dr": DR, "t_end": 0.1}})
+    state, _ = build(parse_scene({"tank": {"length": 0.6, "height": 0.3}, "water": {"level": 0.1},
+                                  "solids": [{"x0": 0.2, "x1": 0.3, "y0": 0.0, "y1": 0.06}],
+                                  "numerics": {"dr": DR, "t_end": 0.1}}))
+    return state
 
 
 def place(state, points, velocities):
@@ -39,7 +40,7 @@ def place(state, points, velocities):
     ((0.25, 0.06 + 0.5 * GAP), (0.0, 0.2), (0.25, 0.06 + GAP), (0.0, 0.2)),  # in the gap, moving away
 ])
 def test_a_particle_at_a_block_is_held_outside_its_nearest_open_face(point, velocity, held_at, held_velocity):
-    state, _ = build(tank_with_a_block())
+    state = tank_with_a_block()
     (i,) = place(state, [point], [velocity])
     wall_contact(state)
     P = state.particles
@@ -49,7 +50,7 @@ def test_a_particle_at_a_block_is_held_outside_its_nearest_open_face(point, velo
 
 
 def test_a_particle_clear_of_every_solid_is_left_alone_and_the_tank_walls_still_hold():
-    state, _ = build(tank_with_a_block())
+    state = tank_with_a_block()
     k = place(state, [(0.1, 0.05), (0.001, 0.05), (0.5999, 0.001)], [(0.1, 0.1), (-0.2, 0.0), (0.3, -0.2)])
     wall_contact(state)
     P = state.particles
@@ -60,7 +61,7 @@ def test_a_particle_clear_of_every_solid_is_left_alone_and_the_tank_walls_still_
 
 
 def test_the_health_check_names_the_solid_a_particle_entered():
-    state, _ = build(tank_with_a_block())
+    state = tank_with_a_block()
     place(state, [(0.25, 0.03)], [(0.0, 0.0)])
     with pytest.raises(Unstable, match=r"particle 0 at \(0\.2500, 0\.0300\) m is inside solids\[0\]"):
         health_check(state)
@@ -128,7 +129,7 @@ def test_the_walls_slip_under_the_fluid_in_the_pressure_solve():
     """A wall particle takes its fluid neighbours' velocity along its face, none across it, and
     its dummies take the wall particle's: a uniform flow (u, v) gives (u, 0) to the bed, (0, v) to
     the side walls."""
-    state, _ = build(tank_with_a_block())
+    state = tank_with_a_block()
     P, nf, nr = state.particles, state.n_fluid, state.n_rows
     state.us[:nf], state.vs[:nf] = 0.3, -0.2
     free_slip(state)
