@@ -1,10 +1,13 @@
 """NetCDF output, written as the run goes (CF 1.8; particles in the trajectory layout of H.4).
 
 Dimensions: ``trajectory`` (one per particle) × ``time`` (the output times) for particle fields;
-``step`` for per-step diagnostics; ``sample`` (and ``gauge``) for the sampled time series. The
-file is synced after each write, so a run stopped half-way keeps everything up to its last
-output. The global attribute ``status`` is "running" until the run ends, then "complete" or
-"failed" (with ``failure``): a file that does not say "complete" is not a finished run.
+``step`` for per-step diagnostics; ``sample`` (and ``gauge``) for the sampled time series. Steps
+and samples are held in memory and written, and the file synced, at each field output, each
+checkpoint and the end (writing each sample as it came cost a run more than sampling: README,
+Speed): a run killed half-way keeps everything up to its last field output, and a resumed one
+(`isph.checkpoint`) loses nothing. The global attribute ``status`` is "running" until the run
+ends, then "complete" or "failed" (with ``failure``): a file that does not say "complete" is not
+a finished run.
 """
 
 import datetime
@@ -130,7 +133,7 @@ class Writer:
             ds[f"probe_{axis}"][:] = np.array([q[column] for q in scene.output.probes], float)
         self._var("probe_pressure", "f8", ("sample", "probe"), "Pa",
                   "pressure at the probe (isph.probes; NaN where it is dry)")
-        self._steps = []
+        self._steps, self._samples = [], []
         self.records = {"time": 0, "step": 0, "sample": 0}
 
     @classmethod
@@ -144,7 +147,7 @@ class Writer:
         except OSError as err:
             raise SceneError(f"--resume: cannot open {path} ({err})") from None
         self.ds.setncatts({"status": "running", "history": f"{self.ds.history}\n{_history_line()}"})
-        self._steps = []
+        self._steps, self._samples = [], []
         self.records = dict(counts)
         return self
 
@@ -171,21 +174,18 @@ class Writer:
         self._steps.append(values)
 
     def sample(self, gauge_elevation, probe_pressure, **values):
-        k = self.records["sample"]
-        self.records["sample"] += 1
-        for name, value in values.items():
-            self.ds[name][k] = value
-        self.ds["gauge_elevation"][k, :] = gauge_elevation
-        self.ds["probe_pressure"][k, :] = probe_pressure
-        self.flush()
+        self._samples.append({**values, "gauge_elevation": gauge_elevation, "probe_pressure": probe_pressure})
 
     def flush(self):
-        if self._steps:
-            k = self.records["step"]
-            for name in STEP_SERIES:
-                self.ds[name][k:k + len(self._steps)] = np.array([s[name] for s in self._steps])
-            self.records["step"] += len(self._steps)
-            self._steps = []
+        """Write the steps and samples held in memory, and sync the file."""
+        for held, dim, names in ((self._steps, "step", STEP_SERIES),
+                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure"])):
+            if held:
+                k = self.records[dim]
+                for name in names:
+                    self.ds[name][k:k + len(held)] = np.array([record[name] for record in held])
+                self.records[dim] += len(held)
+                held.clear()
         self.ds.sync()
 
     def close(self, status, **attrs):

@@ -16,11 +16,15 @@ from isph.kernels import kernel_value
 
 @jit
 def _fraction(xq, y, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume):
-    """c(y) at the station xq from the particles lo..hi-1 (sorted by x, as their ``volume``)."""
+    """c(y) at the station xq from the particles lo..hi-1 (sorted by x, as their ``volume``). A
+    particle 2h or more above or below y adds W = 0 and is passed over: most of the column is
+    (README, Speed)."""
     c = 0.0
     for j in range(lo, hi):
-        r = np.sqrt((xq - x_sorted[j]) ** 2 + (y - ys_sorted_by_x[j]) ** 2)
-        c += volume[j] * kernel_value(kernel, r, h)
+        dy = y - ys_sorted_by_x[j]
+        if abs(dy) >= 2.0 * h:
+            continue
+        c += volume[j] * kernel_value(kernel, np.sqrt((xq - x_sorted[j]) ** 2 + dy ** 2), h)
     return c
 
 
@@ -94,6 +98,13 @@ def fit_crest(stations, eta, peak, x_peak, k0, dr):
     def misfit(q):
         return q[0] / np.cosh(q[2] * (stations - q[1])) ** 2 - eta
 
-    fit = least_squares(misfit, [peak, x_peak, k0], loss="soft_l1", f_scale=0.25 * dr,
+    def jacobian(q):
+        """∂/∂(H, x_c, k) of H sech²(k(x − x_c)): sech², 2Hk sech² tanh, −2H(x − x_c) sech² tanh."""
+        s = stations - q[1]
+        sech2 = 1.0 / np.cosh(q[2] * s) ** 2
+        twice = 2.0 * q[0] * sech2 * np.tanh(q[2] * s)
+        return np.column_stack([sech2, twice * q[2], -twice * s])
+
+    fit = least_squares(misfit, [peak, x_peak, k0], jac=jacobian, loss="soft_l1", f_scale=0.25 * dr,
                         bounds=([0.0, stations[0], 0.2 * k0], [3.0 * peak, stations[-1], 5.0 * k0]))
     return float(fit.x[0]), float(fit.x[1])
