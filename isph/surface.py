@@ -17,8 +17,8 @@ from isph.kernels import kernel_value
 @jit
 def _fraction(xq, y, x_sorted, ys_sorted_by_x, lo, hi, h, kernel, volume):
     """c(y) at the station xq from the particles lo..hi-1 (sorted by x, as their ``volume``). A
-    particle 2h or more above or below y adds W = 0 and is passed over: most of the column is
-    (README, Speed)."""
+    particle 2h or more above or below y adds W = 0 and is passed over, as most of a station's
+    column is (README, Speed)."""
     c = 0.0
     for j in range(lo, hi):
         dy = y - ys_sorted_by_x[j]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from isph.kernels import KERNELS
-from isph.surface import crest, surface_height
+from isph.surface import crest, fit_crest, surface_height
 
 DR, D, A, X0 = 0.01, 0.2, 0.06, 1.5
 H = 1.3 * DR
@@ -35,6 +35,18 @@ def test_crest_fit_finds_the_height_and_position(phase):
     height, position = crest(x, y, DR, H, KERNELS["cubic"], D, D)
     assert height == pytest.approx(A, abs=0.25 * DR)
     assert position == pytest.approx(X0, abs=DR)
+
+
+def test_the_crest_fit_lands_on_an_exact_wave():
+    """Elevations exactly H sech²(k(x − x_c)): from a start 10 % off in height, half a spacing off
+    in position and 20 % off in k, the fit (with its Jacobian) lands on H and x_c to 10⁻⁶ of them,
+    where least_squares stops at a relative change of 10⁻⁸."""
+    k = np.sqrt(3 * A / (4 * D**3))
+    stations = np.arange(X0 - 1.44 / k, X0 + 1.44 / k, DR)
+    eta = A / np.cosh(k * (stations - X0)) ** 2
+    height, position = fit_crest(stations, eta, 1.1 * A, X0 + DR / 2, 0.8 * k, DR)
+    assert height == pytest.approx(A, rel=1e-6)
+    assert position == pytest.approx(X0, rel=1e-6)
 
 
 def test_a_heap_on_the_crest_moves_the_fit_little():
