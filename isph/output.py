@@ -11,6 +11,7 @@ a finished run.
 """
 
 import datetime
+import importlib.metadata
 import json
 import platform
 import subprocess
@@ -80,13 +81,14 @@ def _utc_now():
 
 
 def versions():
+    """The versions that made the file. xarray's is read from its installed metadata: importing it
+    (and pandas with it) only for this took 0.5 s of each run (README, Speed)."""
     import numba
     import scipy
-    import xarray
 
     return {"isph": isph.__version__, "python": platform.python_version(), "numpy": np.__version__,
             "numba": numba.__version__, "scipy": scipy.__version__, "netCDF4": netCDF4.__version__,
-            "xarray": xarray.__version__}
+            "xarray": importlib.metadata.version("xarray")}
 
 
 class Writer:

@@ -7,8 +7,10 @@ import sys
 import time
 
 import netCDF4
+import numba
 import numpy as np
 import pytest
+import xarray
 
 from isph.analysis import bed_pressure, open_result, rigid_validation
 from isph.theory import solitary_celerity
@@ -100,7 +102,9 @@ def test_output_layout_and_provenance(coarse_wave, tmp_path):
     assert at["status"] == "complete"
     for key in ("history", "source", "date_created", "git_commit", "git_dirty", "versions"):
         assert key in at
-    assert json.loads(at["versions"])["numba"]
+    made_by = json.loads(at["versions"])
+    assert made_by["numba"] == numba.__version__
+    assert made_by["xarray"] == xarray.__version__  # read from its metadata, not imported: the same
     assert ds["trajectory"].attrs["cf_role"] == "trajectory_id"
     assert ds["x"].dims == ("trajectory", "time")
     for name, var in ds.variables.items():
