@@ -82,7 +82,7 @@ def _utc_now():
 
 def versions():
     """The versions that made the file. xarray's is read from its installed metadata: importing it
-    (and pandas with it) only for this took 0.5 s of each run (README, Speed)."""
+    (and pandas with it) only for this slowed every run's start (README, Speed)."""
     import numba
     import scipy
 
