@@ -30,7 +30,7 @@ sweeps:
     cases: [solitary_porous]
     key: interface.model
     values: [averaged, none]
-  dr:                        # particle spacing, both beds, adaptive Δt = 0.1 dr/u_max
+  dr:                        # particle spacing, both beds (shifting, as their scenes), adaptive Δt = 0.1 dr/u_max
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr
     values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]   # whole fractions of the depths (scene
@@ -54,11 +54,11 @@ sweeps:
     values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
     overrides: ["numerics.dt=0", "numerics.shifting=false"]
     proportional: {numerics.dt_max: 0.1}   # as the convergence sweep's
-  dr_shifting:               # the paper's two cases' dr sweep with shifting
+  dr_no_shifting:            # the paper's two cases' dr sweep without shifting
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr
     values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
-    overrides: ["numerics.dt=0", "numerics.shifting=true"]
+    overrides: ["numerics.dt=0", "numerics.shifting=false"]
   tolerance:                 # relative residual of the pressure solve: what accuracy it buys
     cases: [solitary_rigid, solitary_porous]
     key: numerics.tolerance
@@ -102,36 +102,36 @@ sweeps:
     key: porous.porosity
     values: [0.2, 0.39, 0.6, 0.9]
     overrides: ["numerics.dr=0.02"]
-  # The stability study again with shifting on (stability page, "With shifting")
-  friction_exact_shifting:
+  # The stability study again without shifting (stability page, "Without shifting")
+  friction_exact_no_shifting:
     cases: [solitary_porous]
     key: porous.grain_diameter
     values: [0.0055, 0.001, 0.0005, 0.0002]
-    overrides: ["numerics.dr=0.02", "numerics.drag=exact", "numerics.shifting=true"]
-  friction_explicit_shifting:
+    overrides: ["numerics.dr=0.02", "numerics.drag=exact", "numerics.shifting=false"]
+  friction_explicit_no_shifting:
     cases: [solitary_porous]
     key: porous.grain_diameter
     values: [0.0055, 0.001, 0.0005, 0.0002]
-    overrides: ["numerics.dr=0.02", "numerics.drag=explicit", "numerics.shifting=true"]
-  amplitude_shifting:
+    overrides: ["numerics.dr=0.02", "numerics.drag=explicit", "numerics.shifting=false"]
+  amplitude_no_shifting:
     cases: [solitary_rigid, solitary_porous]
     key: initial.amplitude
     values: [0.02, 0.04, 0.06, 0.09, 0.12]
-    overrides: ["numerics.dr=0.02", "numerics.shifting=true"]
-  courant_shifting:
+    overrides: ["numerics.dr=0.02", "numerics.shifting=false"]
+  courant_no_shifting:
     cases: [solitary_rigid]
     key: numerics.courant
     values: [0.05, 0.1, 0.2, 0.4, 0.7, 1.0]
-    overrides: ["numerics.dr=0.02", "numerics.dt=0", "numerics.dt_max=0.05", "numerics.shifting=true"]
-  porosity_shifting:
+    overrides: ["numerics.dr=0.02", "numerics.dt=0", "numerics.dt_max=0.05", "numerics.shifting=false"]
+  porosity_no_shifting:
     cases: [solitary_porous]
     key: porous.porosity
     values: [0.2, 0.39, 0.6, 0.9]
-    overrides: ["numerics.dr=0.02", "numerics.shifting=true"]
-  long_run_shifting:         # the long run exactly as below, with shifting
+    overrides: ["numerics.dr=0.02", "numerics.shifting=false"]
+  long_run_no_shifting:      # the long run exactly as below, without shifting
     cases: [solitary_rigid]
     key: numerics.shifting
-    values: ["true"]
+    values: ["false"]
     overrides: ["numerics.dr=0.02", "numerics.t_end=10.0", "output.interval=0.05",
                 "output.times=[0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10]"]
   paddle_dt:                 # the paddle's wave at half the step (the paddle page: where its height goes)
@@ -257,7 +257,7 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]   # spacing: at dr = 0.02 m (20) seldom flags inside
     key: numerics.interior_divergence
     values: [1.9, 0]
-  shifting:                   # particle shifting against none (the default)
+  shifting:                   # particle shifting (the paper scenes') against none
     cases: [solitary_rigid, solitary_porous]
     key: numerics.shifting
     values: ["true", "false"]

@@ -28,7 +28,7 @@ SWITCHES = {  # name: (scene, overrides): the choices whose stages the scenes al
     "solitary_rigid__symmetric": ("solitary_rigid", ["numerics.pressure_gradient=symmetric"]),
     "solitary_rigid__cg": ("solitary_rigid", ["numerics.solver=cg"]),
     "solitary_porous__averaged": ("solitary_porous", ["interface.model=averaged"]),
-    "solitary_rigid__shifting": ("solitary_rigid", ["numerics.shifting=true"]),
+    "solitary_rigid__no_shifting": ("solitary_rigid", ["numerics.shifting=false"]),
     "solitary_rigid__walls_at_rest": ("solitary_rigid", ["numerics.wall_velocity=own"]),
 }
 

@@ -20,35 +20,36 @@ PORES = NO_INTERFACE[:NO_INTERFACE.index("neighbours_predicted") + 1] + ["pore_d
 
 def with_shifting(stages):
     """A shifting scene's step: the pairs at r_t before the predictor, the shift after the corrector."""
-    i, j = stages.index("predictor"), stages.index("corrected_corrector") + 1
+    i = stages.index("predictor")
+    j = 1 + max(k for k, name in enumerate(stages) if name in ("corrector", "corrected_corrector"))
     return stages[:i] + ["neighbours_now"] + stages[i:j] + ["shifting"] + stages[j:]
 
 
 STAGES = {  # (scene, overrides): the stage names of its step, in order
-    ("solitary_rigid", ()): RIGID,
+    ("solitary_rigid", ()): with_shifting(RIGID),  # the paper's scenes ask for shifting
     ("solitary_exact", ()): RIGID,
-    ("solitary_rigid", ("numerics.shifting=true",)): with_shifting(RIGID),
-    ("solitary_porous", ("numerics.shifting=true",)): with_shifting(POROUS),
+    ("solitary_rigid", ("numerics.shifting=false",)): RIGID,
+    ("solitary_porous", ("numerics.shifting=false",)): POROUS,
     ("still_tank", ()): RIGID,
     ("dam_break", ()): RIGID,
     ("runup", ()): RIGID,
     ("still_beach", ()): RIGID,
     ("paddle_solitary", ()):  # the scene asks for shifting
         with_shifting(RIGID[:RIGID.index("drift") + 1] + ["move_paddle"] + RIGID[RIGID.index("drift") + 1:]),
-    ("solitary_porous", ()): POROUS,
+    ("solitary_porous", ()): with_shifting(POROUS),
     ("dam_break_porous", ()): POROUS,
     ("dam_break_obstacle", ()): POROUS,
     ("darcy_column", ()): NO_INTERFACE,
     ("porous_dam_break", ()): PORES,
     ("porous_filling", ()): PORES,
     ("solitary_rigid", ("numerics.pressure_gradient=symmetric",)):
-        [s if s != "corrected_corrector" else "corrector" for s in RIGID],
-    ("solitary_rigid", ("numerics.wall_contact=false",)): [s for s in RIGID if s != "wall_contact"],
-    ("solitary_rigid", ("numerics.wall_velocity=own",)): [s for s in RIGID if s != "free_slip"],
-    ("solitary_porous", ("interface.model=none",)): NO_INTERFACE,
+        with_shifting([s if s != "corrected_corrector" else "corrector" for s in RIGID]),
+    ("solitary_rigid", ("numerics.wall_contact=false",)): with_shifting([s for s in RIGID if s != "wall_contact"]),
+    ("solitary_rigid", ("numerics.wall_velocity=own",)): with_shifting([s for s in RIGID if s != "free_slip"]),
+    ("solitary_porous", ("interface.model=none",)): with_shifting(NO_INTERFACE),
     ("solitary_porous", ("interface.model=averaged",)):
-        NO_INTERFACE[:NO_INTERFACE.index("pressure_solve") + 1] + ["averaged_interface_pressure"]
-        + NO_INTERFACE[NO_INTERFACE.index("pressure_solve") + 1:],
+        with_shifting(NO_INTERFACE[:NO_INTERFACE.index("pressure_solve") + 1] + ["averaged_interface_pressure"]
+                      + NO_INTERFACE[NO_INTERFACE.index("pressure_solve") + 1:]),
 }
 
 
@@ -63,7 +64,8 @@ def test_stage_names_in_order(scenes, scene, sets):
 
 
 def test_a_rigid_scene_has_no_porous_state_and_a_switched_off_stage_no_counter(scenes):
-    state, _ = build(load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", "numerics.wall_contact=false"]))
+    state, _ = build(load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", "numerics.wall_contact=false",
+                                                                  "numerics.shifting=false"]))
     assert state.porous is None and state.walls is None and state.shifting is None
     state, _ = build(load_scene(scenes / "solitary_porous.toml", ["numerics.dr=0.02"]))
     assert state.porous.nu == pytest.approx(1e-6) and state.walls.held == 0
@@ -76,7 +78,7 @@ def test_the_predictor_of_a_scene_that_does_not_shift_reads_the_last_steps_pairs
     from isph import operators
     from isph.neighbours import find_pairs
 
-    sc = load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02"])
+    sc = load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", "numerics.shifting=false"])
     state, stepper = build(sc)
     assert state.neighbours.pairs is not None  # the first step's, at r_0
     for _ in range(20):

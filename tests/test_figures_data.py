@@ -266,8 +266,8 @@ def test_water_into_a_dry_porous_box():
 
 CONVERGENCE_SWEEPS = [("convergence", "solitary_exact"), ("convergence_no_shifting", "solitary_exact"),
                       ("convergence_euler", "solitary_exact"),
-                      ("dr", "solitary_rigid"), ("dr_shifting", "solitary_rigid"),
-                      ("dr", "solitary_porous"), ("dr_shifting", "solitary_porous")]
+                      ("dr", "solitary_rigid"), ("dr_no_shifting", "solitary_rigid"),
+                      ("dr", "solitary_porous"), ("dr_no_shifting", "solitary_porous")]
 
 
 def test_convergence_page_tables():

@@ -41,7 +41,7 @@ def still(tmp_path_factory, scenes):
 
 @pytest.fixture(scope="module")
 def coarse_wave(tmp_path_factory, scenes):
-    return finished_run(tmp_path_factory, scenes / "solitary_rigid.toml", "numerics.dr=0.02")
+    return finished_run(tmp_path_factory, scenes / "solitary_rigid.toml", "numerics.dr=0.02", "numerics.shifting=false")
 
 
 def test_hydrostatic_tank_keeps_its_particles_in_the_tank(still):
@@ -89,8 +89,10 @@ def test_hydrostatic_speeds_below_1_percent_of_shallow_water_speed(still):
 
 
 def test_coarse_solitary_wave_celerity(coarse_wave):
-    """At dr = 0.02 m (10 particles over the depth) the crest still moves at c = √(g(d+a)) within
-    the 2 % bar of the dr = 0.01 m validation (measured: −0.8 %)."""
+    """At dr = 0.02 m (10 particles over the depth) the method's crest still moves at c = √(g(d+a))
+    within the 2 % bar of the dr = 0.01 m validation. Without shifting: the shift slows the wave (the
+    convergence page), at this spacing past the bar, and the scene, which shifts, is held to it at
+    its own spacing (`tests/test_figures_data.py`, on the workflow's run)."""
     v = rigid_validation(coarse_wave)
     assert v["celerity"] == pytest.approx(solitary_celerity(0.06, 0.2, 9.8), rel=0.02)
 
