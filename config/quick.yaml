@@ -1,11 +1,11 @@
 # A small version of config.yaml for CI: every rule, every page, coarse particles.
 cases:
   solitary_rigid:            # the paper's cases at their own spacing, which the validation bars assume;
-    scene: data/scenes/solitary_rigid.toml     # their sweeps at the config's dr = 0.02 m, set again
-    overrides: ["numerics.dr=0.01"]            # in each (a sweep's overrides come after its case's)
+    scene: data/scenes/solitary_rigid.toml     # their sweeps at the config's dr = 0.02 m
+    alone: ["numerics.dr=0.01"]
   solitary_porous:
     scene: data/scenes/solitary_porous.toml
-    overrides: ["numerics.dr=0.01"]
+    alone: ["numerics.dr=0.01"]
   solitary_exact: data/scenes/solitary_exact.toml
   still_tank: data/scenes/still_tank.toml
   dam_break_porous: data/scenes/dam_break_porous.toml  # 6 s at dr = 0.02 m, for the flow page
@@ -33,12 +33,10 @@ sweeps:
     cases: [solitary_porous]
     key: interface.width
     values: [0.01, 0.02, 0.04]
-    overrides: ["numerics.dr=0.02"]
   interface_model:
     cases: [solitary_porous]
     key: interface.model
     values: [averaged, none]
-    overrides: ["numerics.dr=0.02"]
   dr:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr
@@ -71,7 +69,6 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.shifting
     values: ["true", "false"]
-    overrides: ["numerics.dr=0.02"]
   paddle_dt:                 # the paddle's wave at half the step (the paddle page: where its height goes)
     cases: [paddle_solitary]
     key: numerics.dt
@@ -112,17 +109,16 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.tolerance
     values: [1.0e-4, 1.0e-6]
-    overrides: ["numerics.dr=0.02"]
   friction_explicit:
     cases: [solitary_porous]
     key: porous.grain_diameter
     values: [0.0002]
-    overrides: ["numerics.dr=0.02", "numerics.drag=explicit"]
+    overrides: ["numerics.drag=explicit"]
   courant:
     cases: [solitary_rigid]
     key: numerics.courant
     values: [0.1, 0.4, 1.0]
-    overrides: ["numerics.dr=0.02", "numerics.dt=0", "numerics.dt_max=0.05"]
+    overrides: ["numerics.dt=0", "numerics.dt_max=0.05"]
   courant_dam_break:
     cases: [dam_break]
     key: numerics.courant
@@ -139,32 +135,26 @@ sweeps:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.density_weight
     values: [0.1, 1.0]
-    overrides: ["numerics.dr=0.02"]
   kernel:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.kernel
     values: [cubic, wendland]
-    overrides: ["numerics.dr=0.02"]
   wall_contact:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.wall_contact
     values: ["true", "false"]
-    overrides: ["numerics.dr=0.02"]
   surface_divergence:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.surface_divergence
     values: [1.5, 0]
-    overrides: ["numerics.dr=0.02"]
   interior_divergence:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.interior_divergence
     values: [1.9, 0]
-    overrides: ["numerics.dr=0.02"]
   pressure_gradient:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.pressure_gradient
     values: [corrected, symmetric]
-    overrides: ["numerics.dr=0.02"]
   still_tank_gradient:
     cases: [still_tank]
     key: numerics.pressure_gradient
@@ -173,7 +163,7 @@ sweeps:
     cases: [solitary_rigid]
     key: numerics.t_end
     values: [2.0]
-    overrides: ["numerics.dr=0.02", "output.interval=0.05", "output.times=[0.5, 1, 1.5, 2]"]
+    overrides: ["output.interval=0.05", "output.times=[0.5, 1, 1.5, 2]"]
   pores_law:
     cases: [porous_dam_break]
     key: porous.law

@@ -8,24 +8,26 @@ validate(config, "../schemas/config.schema.yaml")
 
 
 def _case(spec, overrides):
-    """(scene file, --set overrides) of a case: the config's overrides, then the case's own."""
+    """(scene file, --set overrides of the case and its sweep points, --set overrides of the case's
+    own run alone): the config's overrides, then the case's own."""
     if isinstance(spec, str):
-        return spec, list(overrides)
-    return spec["scene"], list(overrides) + spec.get("overrides", [])
+        return spec, list(overrides), []
+    return spec["scene"], list(overrides) + spec.get("overrides", []), spec.get("alone", [])
 
 
 def _runs(config):
     """Every run: name -> (scene file, --set overrides). Sweep points are named
     <sweep>__<case>__<value>; a sweep's ``proportional`` keys are set to their factor times the
     value (a time step refined with the spacing)."""
-    runs = {name: _case(spec, config.get("overrides", [])) for name, spec in config["cases"].items()}
+    cases = {name: _case(spec, config.get("overrides", [])) for name, spec in config["cases"].items()}
+    runs = {name: (scene, shared + alone) for name, (scene, shared, alone) in cases.items()}
     for sweep, spec in config["sweeps"].items():
         if spec.get("proportional") and not all(isinstance(v, (int, float)) for v in spec["values"]):
             raise ValueError(f"sweeps.{sweep}.proportional: the sweep's values must be numbers")
         for case in spec["cases"]:
             if case not in config["cases"]:
                 raise ValueError(f"sweeps.{sweep}.cases: {case!r} is not one of the cases")
-            scene, case_overrides = runs[case]
+            scene, case_overrides, _ = cases[case]
             for value in spec["values"]:
                 overrides = (case_overrides + spec.get("overrides", []) + [f"{spec['key']}={value}"]
                              + [f"{key}={factor * value}" for key, factor in spec.get("proportional", {}).items()])

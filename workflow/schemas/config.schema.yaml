@@ -5,7 +5,8 @@ additionalProperties: false
 required: [cases, sweeps]
 properties:
   cases:
-    description: run name -> scene file, or -> {scene, overrides} for --set values of that case alone
+    description: run name -> scene file, or -> {scene, overrides, alone}; overrides are --set values of
+      the case and its sweep points, alone those of the case's own run only
     type: object
     minProperties: 1
     additionalProperties:
@@ -17,6 +18,7 @@ properties:
           properties:
             scene: {type: string, pattern: "\\.toml$"}
             overrides: {type: array, items: {type: string, pattern: "^[a-z_]+\\.[a-z0-9_]+=.+$"}}
+            alone: {type: array, items: {type: string, pattern: "^[a-z_]+\\.[a-z0-9_]+=.+$"}}
   overrides:
     description: section.key=value given to every run
     type: array
