@@ -21,7 +21,6 @@ def stages_for(scene):
     corrected = numerics.pressure_gradient == "corrected"
     plan = [
         (porous.porous_media, has_porous),
-        (stepper.neighbours_now, numerics.shifting),
         (stepper.predictor, True),
         (porous.porous_drag, has_porous),
         (porous.interface_velocity, has_porous and interface == "paper"),
@@ -81,5 +80,5 @@ def build(scene):
     if state.porous and state.porous.pores:  # the walls' rest density for good, the fluid's at t = 0
         state.porous.pores.rest_density(n_rows, P.x, P.y, scene.water.density, state.rest_density)
         P.rho[:] = state.rest_density
-    state.neighbours.update(P.x, P.y)  # the first predictor's pairs (`stepper.neighbours_now`)
+    state.neighbours.update(P.x, P.y)  # the first predictor's pairs (`stepper.predictor`)
     return state, stepper.Stepper(state, stages_for(scene))

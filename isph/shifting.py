@@ -110,8 +110,8 @@ def shift_vectors(rows, n_fluid, volume, u, v, surface, w_dr, diffusion, cap, pt
 def shifting(s):
     """Shift the fluid particles at r_{t+1} (module docstring) and correct their velocity, over the
     corrector's pairs at r*: their kernel terms lag r_{t+1} by O(Δt²), r_{t+1} − r* = (Δu** − Δt a*)
-    Δt/2, as the predictor's do in a scene that does not shift (`isph.stepper.neighbours_now`);
-    a refresh at r_{t+1} fewer a step (README, Speed)."""
+    Δt/2, as the predictor's do (`isph.stepper.predictor`); a refresh at r_{t+1} fewer a step
+    (README, Speed)."""
     P, nf, numerics, sh = s.particles, s.n_fluid, s.scene.numerics, s.shifting
     pairs = s.neighbours.pairs
     diffusion = numerics.shifting_coefficient * s.h * s.dt * np.hypot(P.u[:nf], P.v[:nf])

@@ -4,7 +4,7 @@ stages; `isph.build.stages_for` says which stages a scene gets, and in what orde
 A rigid-bed step, top to bottom:
   predictor (6), (8) → drift (7) → neighbours at r* → density (5) and free surface (20) →
   pressure solve (11) → corrector (10), (12), (13) → wall contact → health check
-(with shifting, neighbours at r_t first: `neighbours_now`).
+(with shifting, the shift after the corrector).
 Other physics (porous friction, the interface layers) are stages of their own modules, put into
 the list by the builder; the stages here never test for them.
 """
@@ -18,17 +18,12 @@ from isph.health import Unstable, inside_or_fail
 from isph.kernels import kernel_value
 
 
-def neighbours_now(s):
-    """Pairs at r_t for the predictor, in a scene that shifts: the shift moves the particles
-    after the step's last search. Elsewhere the predictor reads the pairs found at the last
-    step's r* (at r_0, by `isph.build.build`, for the first step), whose kernel terms lag r_t by
-    O(Δt²), r_t − r* = (Δu** − Δt a*) Δt/2: a refresh fewer a step (README, Speed)."""
-    s.neighbours.update(s.particles.x, s.particles.y)
-
-
 def predictor(s):
-    """(6), (8): u* = u_t + (g + (μ/ρ)∇²u) Δt for the fluid particles, over the pairs in hand
-    (`neighbours_now`)."""
+    """(6), (8): u* = u_t + (g + (μ/ρ)∇²u) Δt for the fluid particles, over the pairs of the last
+    step's r* (at r_0, by `isph.build.build`, for the first step), not pairs refreshed at r_t: their
+    kernel terms lag r_t by r_t − r* = (Δu** − Δt a*) Δt/2 and the step's shift, if the scene
+    shifts (at most `isph.shifting.MAX_SHIFT`); a refresh fewer a step for the viscous term alone
+    (README, Speed)."""
     P, nf, pairs = s.particles, s.n_fluid, s.neighbours.pairs
     operators.viscous_acceleration(nf, P.m, P.rho, P.u, P.v, s.scene.water.viscosity, pairs.ptr, pairs.nbr,
                                    pairs.f, s.ax, s.ay)

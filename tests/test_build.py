@@ -19,10 +19,9 @@ PORES = NO_INTERFACE[:NO_INTERFACE.index("neighbours_predicted") + 1] + ["pore_d
 
 
 def with_shifting(stages):
-    """A shifting scene's step: the pairs at r_t before the predictor, the shift after the corrector."""
-    i = stages.index("predictor")
+    """A shifting scene's step: the shift after the corrector."""
     j = 1 + max(k for k, name in enumerate(stages) if name in ("corrector", "corrected_corrector"))
-    return stages[:i] + ["neighbours_now"] + stages[i:j] + ["shifting"] + stages[j:]
+    return stages[:j] + ["shifting"] + stages[j:]
 
 
 STAGES = {  # (scene, overrides): the stage names of its step, in order
@@ -71,14 +70,16 @@ def test_a_rigid_scene_has_no_porous_state_and_a_switched_off_stage_no_counter(s
     assert state.porous.nu == pytest.approx(1e-6) and state.walls.held == 0
 
 
-def test_the_predictor_of_a_scene_that_does_not_shift_reads_the_last_steps_pairs(scenes):
-    """Without shifting the predictor's viscous term reads the pairs of the last step's r* (`isph.
-    stepper.neighbours_now`); over pairs found afresh at r_t it differs by less than the pressure
-    solve's own resolution, its relative tolerance times g (measured: 6e-8 g after 20 steps)."""
+@pytest.mark.parametrize("shifting", ["false", "true"])
+def test_the_predictor_reads_the_last_steps_pairs(scenes, shifting):
+    """The predictor's viscous term reads the pairs of the last step's r* (`isph.stepper.predictor`),
+    which lag r_t by O(Δt²) and, in a scene that shifts, by the step's shift; over pairs found afresh
+    at r_t it differs by less than the pressure solve's own resolution, its relative tolerance times
+    g (measured: 6e-8 g after 20 steps without shifting, 1.1e-7 g with it)."""
     from isph import operators
     from isph.neighbours import find_pairs
 
-    sc = load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", "numerics.shifting=false"])
+    sc = load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", f"numerics.shifting={shifting}"])
     state, stepper = build(sc)
     assert state.neighbours.pairs is not None  # the first step's, at r_0
     for _ in range(20):
