@@ -8,9 +8,9 @@ alone does not stop a particle from crossing a wall (README, the numerical metho
 from dataclasses import dataclass, field
 
 import numpy as np
-import shapely
 
 from isph import operators
+from isph.jit import pjit, prange
 
 GAP = 0.25  # / dr: the least distance a fluid particle keeps from a face
 
@@ -30,7 +30,6 @@ class Faces:
     whether a particle found inside may leave by it: a face along the tank's own walls is no way
     out."""
 
-    shape: object  # shapely polygon
     a: np.ndarray  # (n, 2)
     b: np.ndarray
     normal: np.ndarray
@@ -44,32 +43,57 @@ class Faces:
         normal = np.column_stack([along[:, 1], -along[:, 0]]) / np.hypot(*along.T)[:, None]
         on_tank = ((a[:, 0] == 0) & (b[:, 0] == 0)) | ((a[:, 0] == length) & (b[:, 0] == length)) | (
             (a[:, 1] == 0) & (b[:, 1] == 0))
-        return cls(solid.shape, a, b, normal, ~on_tank)
+        return cls(a, b, normal, ~on_tank)
 
     def hold(self, x, y, u, v, gap):
         """Move the particles inside or closer than ``gap`` to the solid to ``gap`` outside its
         nearest exit face (or corner), and remove their velocity into it; a mask of those held."""
-        lo, hi = np.minimum(self.a, self.b).min(axis=0) - gap, np.maximum(self.a, self.b).max(axis=0) + gap
-        i = np.flatnonzero((x > lo[0]) & (x < hi[0]) & (y > lo[1]) & (y < hi[1]))
         held = np.zeros(x.size, bool)
-        if not i.size:
-            return held
-        nearest, distance = nearest_points(np.column_stack([x[i], y[i]]), self.a, self.b)
-        distance[:, ~self.exit] = np.inf
-        k = np.argmin(distance, axis=1)
-        rows = np.arange(i.size)
-        q, dk = nearest[rows, k], distance[rows, k]
-        inside = shapely.contains_xy(self.shape, x[i], y[i]) | (dk == 0)
-        hold = inside | (dk < gap)
-        i, q, dk, k, inside = i[hold], q[hold], dk[hold], k[hold], inside[hold]
-        direction = np.where(inside[:, None], self.normal[k],
-                             (np.column_stack([x[i], y[i]]) - q) / np.where(inside, 1.0, dk)[:, None])
-        x[i], y[i] = (q + gap * direction).T
-        into = np.minimum(u[i] * direction[:, 0] + v[i] * direction[:, 1], 0.0)
-        u[i] -= into * direction[:, 0]
-        v[i] -= into * direction[:, 1]
-        held[i] = True
+        hold_off_faces(x, y, u, v, self.a, self.b, self.normal, self.exit, gap, held)
         return held
+
+
+@pjit
+def hold_off_faces(x, y, u, v, a, b, normal, exit, gap, held):
+    """`Faces.hold` over the faces from a to b: each point within the faces' bounding box (grown by
+    ``gap``) is inside by the even-odd rule over all faces, or on its nearest exit face; one inside
+    moves along that face's outward normal to ``gap`` off its nearest point, one nearer than ``gap``
+    away from that point to ``gap`` off it; either loses its velocity into that direction."""
+    lo_x = min(a[:, 0].min(), b[:, 0].min()) - gap
+    lo_y = min(a[:, 1].min(), b[:, 1].min()) - gap
+    hi_x = max(a[:, 0].max(), b[:, 0].max()) + gap
+    hi_y = max(a[:, 1].max(), b[:, 1].max()) + gap
+    for i in prange(x.size):
+        px, py = x[i], y[i]
+        if not (px > lo_x and px < hi_x and py > lo_y and py < hi_y):
+            continue
+        inside = False
+        best, k_best, qx, qy = np.inf, -1, 0.0, 0.0
+        for k in range(a.shape[0]):
+            ax, ay, dx, dy = a[k, 0], a[k, 1], b[k, 0] - a[k, 0], b[k, 1] - a[k, 1]
+            if (ay > py) != (b[k, 1] > py) and px < ax + (py - ay) * dx / dy:
+                inside = not inside
+            if exit[k]:
+                t = min(max(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0), 1.0)
+                nx, ny = ax + t * dx, ay + t * dy
+                d = np.sqrt((px - nx) ** 2 + (py - ny) ** 2)
+                if d < best:
+                    best, k_best, qx, qy = d, k, nx, ny
+        if k_best < 0:
+            continue
+        inside = inside or best == 0.0
+        if not (inside or best < gap):
+            continue
+        if inside:
+            ex, ey = normal[k_best, 0], normal[k_best, 1]
+        else:
+            ex, ey = (px - qx) / best, (py - qy) / best
+        x[i] = qx + gap * ex
+        y[i] = qy + gap * ey
+        into = min(u[i] * ex + v[i] * ey, 0.0)
+        u[i] -= into * ex
+        v[i] -= into * ey
+        held[i] = True
 
 
 @dataclass
