@@ -96,3 +96,19 @@ def test_the_predictor_reads_the_last_steps_pairs(scenes, shifting):
     fx, fy = viscous(find_pairs(P.x, P.y, state.h, state.kernel, state.neighbours.grid, state.n_rows))
     assert np.hypot(fx, fy).max() > 0.0
     assert np.max(np.hypot(ax - fx, ay - fy)) <= sc.numerics.tolerance * sc.water.gravity
+
+
+def test_the_health_check_names_the_first_non_finite_and_the_fastest_particle(scenes):
+    """`isph.health.health_check`: a NaN pressure is named by its particle before any speed, and of
+    the particles above the speed bound the fastest is named, with its speed."""
+    from isph.health import Unstable, health_check
+
+    state, _ = build(load_scene(scenes / "solitary_rigid.toml", ["numerics.dr=0.02", "numerics.max_speed=1.0"]))
+    P = state.particles
+    health_check(state)  # the wave at t = 0 is under 1 m/s
+    P.u[[5, 9]] = [2.0, 3.0]
+    with pytest.raises(Unstable, match=r"particle 9 at .* moves at 3 m/s, above the bound 1 m/s"):
+        health_check(state)
+    P.p[7] = np.nan
+    with pytest.raises(Unstable, match=r"particle 7 at .* non-finite velocity or pressure"):
+        health_check(state)
