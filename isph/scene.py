@@ -137,7 +137,7 @@ class Solid:
     def contains(self, x, y):
         """Mask of the points (x, y) strictly inside the solid (shapely's test for those within its
         bounding box alone: the health check asks every step)."""
-        (x0, y0), (x1, y1) = self.corners.min(axis=0), self.corners.max(axis=0)
+        x0, y0, x1, y1 = self.shape.bounds
         mask = (x > x0) & (x < x1) & (y > y0) & (y < y1)
         mask[mask] = shapely.contains_xy(self.shape, x[mask], y[mask])
         return mask

@@ -10,18 +10,31 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from isph import operators
-from isph.jit import pjit, prange
+from isph.jit import jit, pjit, prange
 
 GAP = 0.25  # / dr: the least distance a fluid particle keeps from a face
 
 
+@jit
+def nearest_on_face(px, py, ax, ay, bx, by):
+    """The nearest point (x, y) of the segment from (ax, ay) to (bx, by) to the point (px, py), and
+    its distance."""
+    dx, dy = bx - ax, by - ay
+    t = min(max(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0), 1.0)
+    nx, ny = ax + t * dx, ay + t * dy
+    return nx, ny, np.sqrt((px - nx) ** 2 + (py - ny) ** 2)
+
+
+@jit
 def nearest_points(p, a, b):
     """For points p, (m, 2), and segments from a to b, (n, 2) each: the nearest point of each
     segment to each point, (m, n, 2), and its distance, (m, n)."""
-    along = b - a
-    t = np.clip(np.sum((p[:, None, :] - a) * along, axis=2) / np.sum(along * along, axis=1), 0.0, 1.0)
-    nearest = a + t[:, :, None] * along
-    return nearest, np.linalg.norm(p[:, None, :] - nearest, axis=2)
+    nearest, distance = np.empty((p.shape[0], a.shape[0], 2)), np.empty((p.shape[0], a.shape[0]))
+    for i in range(p.shape[0]):
+        for k in range(a.shape[0]):
+            nearest[i, k, 0], nearest[i, k, 1], distance[i, k] = nearest_on_face(p[i, 0], p[i, 1], a[k, 0], a[k, 1],
+                                                                                 b[k, 0], b[k, 1])
+    return nearest, distance
 
 
 @dataclass(frozen=True)
@@ -59,10 +72,8 @@ def hold_off_faces(x, y, u, v, a, b, normal, exit, gap, held):
     ``gap``) is inside by the even-odd rule over all faces, or on its nearest exit face; one inside
     moves along that face's outward normal to ``gap`` off its nearest point, one nearer than ``gap``
     away from that point to ``gap`` off it; either loses its velocity into that direction."""
-    lo_x = min(a[:, 0].min(), b[:, 0].min()) - gap
-    lo_y = min(a[:, 1].min(), b[:, 1].min()) - gap
-    hi_x = max(a[:, 0].max(), b[:, 0].max()) + gap
-    hi_y = max(a[:, 1].max(), b[:, 1].max()) + gap
+    lo_x, lo_y = a[:, 0].min() - gap, a[:, 1].min() - gap  # b's corners are a's: the faces close
+    hi_x, hi_y = a[:, 0].max() + gap, a[:, 1].max() + gap
     for i in prange(x.size):
         px, py = x[i], y[i]
         if not (px > lo_x and px < hi_x and py > lo_y and py < hi_y):
@@ -70,13 +81,11 @@ def hold_off_faces(x, y, u, v, a, b, normal, exit, gap, held):
         inside = False
         best, k_best, qx, qy = np.inf, -1, 0.0, 0.0
         for k in range(a.shape[0]):
-            ax, ay, dx, dy = a[k, 0], a[k, 1], b[k, 0] - a[k, 0], b[k, 1] - a[k, 1]
-            if (ay > py) != (b[k, 1] > py) and px < ax + (py - ay) * dx / dy:
+            ax, ay, bx, by = a[k, 0], a[k, 1], b[k, 0], b[k, 1]
+            if (ay > py) != (by > py) and px < ax + (py - ay) * (bx - ax) / (by - ay):
                 inside = not inside
             if exit[k]:
-                t = min(max(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0), 1.0)
-                nx, ny = ax + t * dx, ay + t * dy
-                d = np.sqrt((px - nx) ** 2 + (py - ny) ** 2)
+                nx, ny, d = nearest_on_face(px, py, ax, ay, bx, by)
                 if d < best:
                     best, k_best, qx, qy = d, k, nx, ny
         if k_best < 0:
