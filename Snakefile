@@ -15,6 +15,7 @@ rule reproduce_all:
     input:
         expand("results/runs/{run}.nc", run=RUNS),
         TABLE_FILES,
+        FLOW_FILES,
         XDMF_FILES,
         ANIMATIONS,
         "book/_build/html/index.html",

@@ -66,6 +66,8 @@ HEADERS = {  # column: header with its units
     "depth_band_cm": "still water depth (cm)", "rms_speed_mm_s": "RMS speed (mm/s)",
     "max_speed_mm_s": "largest speed (mm/s)", "within_5_mm_s": "≤ 5 mm/s",
     "A": "shifting coefficient A",
+    "flow_error_percent": "height error against the potential flow (%)", "flow_ratio": "H / H_flow (mean)",
+    "flow_celerity_error_percent": "celerity against the potential flow's (%)",
 }
 
 

@@ -313,14 +313,13 @@ def crest_history(ds, window=VALIDATION_WINDOW):
     return t[inside], ds["crest_height"].values[inside], ds["crest_x"].values[inside]
 
 
-def rigid_validation(ds):
-    """The paper's rigid-bed checks against the run's reference wave (`reference_wave`): crest
-    celerity, crest-height error (%), profile RMS / a."""
+def crest_validation(ds):
+    """Crest celerity and crest-height error (%) against the run's reference wave
+    (`reference_wave`), of an `isph run` file or an `isph potential-flow` one."""
     t, height, position = crest_history(ds)
     celerity = float(np.polyfit(t, position, 1)[0])
     theory = reference_wave(ds.attrs["scene"])[1]
     height_theory = reference_crest_height(ds.attrs["scene"])
-    times = [float(tt) for tt in ds["time"].values if tt >= VALIDATION_WINDOW[0] - 1e-9]
     return {
         "celerity": celerity, "celerity_theory": theory,
         "celerity_error_percent": 100.0 * (celerity - theory) / theory,
@@ -328,8 +327,29 @@ def rigid_validation(ds):
         "crest_height_mre_percent": mean_relative_error(height, np.full_like(height, height_theory)),
         "height_ratio_mean": float(np.mean(height) / height_theory),
         "initial_height_ratio": float(ds["crest_height"].values[0] / height_theory),
-        "profile_rms_over_a": {f"{tt:g}": profile_rms(ds, tt) for tt in times},
     }
+
+
+def rigid_validation(ds):
+    """The paper's rigid-bed checks against the run's reference wave: `crest_validation` and the
+    profile RMS / a at each output time of the validation window."""
+    times = [float(tt) for tt in ds["time"].values if tt >= VALIDATION_WINDOW[0] - 1e-9]
+    return {**crest_validation(ds), "profile_rms_over_a": {f"{tt:g}": profile_rms(ds, tt) for tt in times}}
+
+
+def against_flow(ds, flow):
+    """A run's crest against the potential flow of its own start (`isph.potential_flow`), sample by
+    sample over the validation window: the height's mean relative error (%) and mean ratio, and the
+    celerity's error (%), each fitted as `crest_validation` fits it."""
+    t, height, position = crest_history(ds)
+    t_flow, height_flow, position_flow = crest_history(flow)
+    if t_flow[0] > t[0] + 1e-9 or t_flow[-1] < t[-1] - 1e-9:
+        raise ValueError(f"the flow's samples ({t_flow[0]:g}-{t_flow[-1]:g} s) do not cover the run's")
+    reference = np.interp(t, t_flow, height_flow)
+    celerity, celerity_flow = (float(np.polyfit(tt, xx, 1)[0]) for tt, xx in ((t, position), (t_flow, position_flow)))
+    return {"crest_height_mre_percent": mean_relative_error(height, reference),
+            "height_ratio_mean": float(np.mean(height / reference)),
+            "celerity_error_percent": 100.0 * (celerity - celerity_flow) / celerity_flow}
 
 
 def bed_pressure(ds, t, margin=0.1):

@@ -1,4 +1,5 @@
-"""Command line: ``isph run``, ``isph info``, ``isph bench``, ``isph export``, ``isph animate``.
+"""Command line: ``isph run``, ``isph info``, ``isph bench``, ``isph export``, ``isph animate``,
+``isph potential-flow``.
 
 Bad input ends with a one-line ``error: ...`` on stderr, exit status 2 and no output file; a run
 that goes unstable ends with exit status 3, its file kept and marked "failed".
@@ -104,6 +105,23 @@ def cmd_animate(args):
     return 0
 
 
+def cmd_potential_flow(args):
+    from isph.potential_flow import FlowUnstable, write_flow
+
+    scene = load_scene(args.scene, args.set)
+    out = Path(args.output)
+    if out.is_dir():
+        raise SceneError(f"-o {out}: is a directory; give a file name")
+    try:
+        ds = write_flow(scene, out)
+    except FlowUnstable as err:
+        print(f"unstable: {err} (no file written)", file=sys.stderr)
+        return 3
+    print(f"{out}: the potential flow to t = {float(ds.sample_time[-1]):g} s in {ds.attrs['wall_seconds']:.1f} s "
+          f"(energy {100 * ds.attrs['energy_change']:+.2g} %)")
+    return 0
+
+
 def _add_set(parser):
     parser.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
                         help="override a scene value (repeatable), e.g. numerics.dr=0.005")
@@ -147,6 +165,12 @@ def main(argv=None):
     animate.add_argument("--fps", type=float, default=15.0, help="frames (output times) a second")
     animate.add_argument("--dpi", type=int, default=100, help="pixels an inch (the frame is 12 in wide)")
     animate.set_defaults(func=cmd_animate)
+    flow = sub.add_parser("potential-flow", help="a scene's solitary wave under the Euler equations (fully "
+                          "nonlinear potential flow, flat bed): the limit its ISPH run converges to")
+    flow.add_argument("scene", help="scene file (TOML)")
+    flow.add_argument("-o", "--output", required=True, help="NetCDF file to write")
+    _add_set(flow)
+    flow.set_defaults(func=cmd_potential_flow)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

@@ -126,3 +126,13 @@ def euler_velocity(x, y, t, a, d, x0, g):
     wave = euler_solitary_wave(a / d)
     u, v = wave.velocity((np.asarray(x, float) - x0 - euler_celerity(a, d, g) * t) / d, np.asarray(y, float) / d - 1.0)
     return np.sqrt(g * d) * u, np.sqrt(g * d) * v
+
+
+def euler_surface_potential(x, a, d, x0, g):
+    """φ̃(x) = ∫ (u dx + v dy) along the Euler wave's surface at t = 0, crest at x0, zero far behind
+    it: the surface potential that `isph.potential_flow` starts from."""
+    wave = euler_solitary_wave(a / d)
+    u, v = wave.u[-1], wave.v[-1]
+    along = 0.5 * (u[1:] + u[:-1]) * np.diff(wave.xs) + 0.5 * (v[1:] + v[:-1]) * np.diff(wave.y[-1])
+    phi = np.concatenate([[0.0], np.cumsum(along)])
+    return d * np.sqrt(g * d) * np.interp((np.asarray(x, float) - x0) / d, wave.xs, phi)

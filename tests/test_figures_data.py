@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from isph.analysis import (inside_solids, open_result, profile, read_measured_surface, settled_level,
+from isph.analysis import (VALIDATION_WINDOW, against_flow, crest_validation, inside_solids, open_result, profile, read_measured_surface, settled_level,
                            speed_by_depth, submerged_surface, time_averaged_pressure)
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -48,6 +48,20 @@ def test_rigid_figures_3_to_6():
     v = summary("solitary_rigid")["rigid"]
     assert abs(v["celerity_error_percent"]) < 2.0  # the validation page's bar
     assert all(np.isfinite(r) for r in v["profile_rms_over_a"].values())
+
+
+def test_convergence_page_potential_flow():
+    """The Euler equations' crest of the rigid case's start and each run against it."""
+    flow = open_result(RESULTS / "flows" / "solitary_rigid.nc")
+    t = flow.sample_time.values
+    assert t[0] == 0.0 and t[-1] >= VALIDATION_WINDOW[1]
+    assert np.ptp(flow.volume.values) < 1e-7 * flow.volume.values[0]  # as tests/test_potential_flow.py
+    assert abs(flow.attrs["energy_change"]) < 1e-6
+    alone = crest_validation(flow)
+    assert alone["initial_height_ratio"] == pytest.approx(1.0, abs=1e-6)  # it starts on (25) itself
+    assert all(np.isfinite(alone[k]) for k in ("crest_height_mre_percent", "celerity_error_percent"))
+    versus = against_flow(open_result(RESULTS / "runs" / "solitary_rigid.nc"), flow)
+    assert all(np.isfinite(v) for v in versus.values())
 
 
 def test_porous_figures_7_to_10():

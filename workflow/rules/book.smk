@@ -7,6 +7,7 @@ rule book:
         expand("results/summaries/{run}.json", run=RUNS),
         expand("results/runs/{run}.nc", run=RUNS),
         TABLE_FILES,
+        FLOW_FILES,
         ANIMATIONS,
         sorted(glob.glob("book/*.md")),
         sorted(glob.glob("book/*.py") + glob.glob("book/_ext/*.py")),

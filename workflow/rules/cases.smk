@@ -33,6 +33,26 @@ rule same_run:
         "cp {input} {output}"
 
 
+rule potential_flow:
+    """The case's start under the Euler equations (`isph potential-flow`): the crest that its runs
+    converge to, against which the convergence page splits their error from (25)'s."""
+    input:
+        scene=lambda w: RUNS[w.case][0],
+    output:
+        "results/flows/{case}.nc",
+    params:
+        sets=lambda w: " ".join(f"--set '{o}'" for o in RUNS[w.case][1]),
+    log:
+        "results/logs/flows/{case}.log",
+    benchmark:
+        "results/benchmarks/flows/{case}.tsv"
+    wildcard_constraints:
+        case=one_of(FLOWS),
+    threads: 1
+    shell:
+        "isph potential-flow {input.scene} -o {output} {params.sets} > {log} 2>&1"
+
+
 rule summary:
     """The figures' numbers of one run (errors against theory, wall time, particle-steps)."""
     input:
