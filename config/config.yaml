@@ -54,6 +54,11 @@ sweeps:
     values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
     overrides: ["numerics.dt=0", "numerics.shifting=false"]
     proportional: {numerics.dt_max: 0.1}   # as the convergence sweep's
+  surface_depth:             # the rigid case with each free-surface particle at its own depth (the convergence
+    cases: [solitary_rigid]  # page, against the Euler equations; Δt = 1 ms as the case's)
+    key: numerics.dr
+    values: [0.02, 0.01, 0.005]
+    overrides: ["numerics.surface_depth=own"]
   dr_no_shifting:            # the paper's two cases' dr sweep without shifting
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr

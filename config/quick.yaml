@@ -60,6 +60,11 @@ sweeps:
     values: [0.04, 0.025, 0.02]
     overrides: ["numerics.dt=0", "numerics.shifting=false"]
     proportional: {numerics.dt_max: 0.1}   # as the convergence sweep's
+  surface_depth:
+    cases: [solitary_rigid]
+    key: numerics.dr
+    values: [0.02, 0.01]
+    overrides: ["numerics.surface_depth=own"]
   dr_no_shifting:
     cases: [solitary_rigid, solitary_porous]
     key: numerics.dr

@@ -9,7 +9,7 @@ n̄_ij = (ρ0_i + ρ0_j)/(2 ρ0), 1 in open water.
 Multiplying row i by −m_i makes the matrix symmetric positive definite:
 K_ij = −8 n̄_ij m_i m_j F_ij/(ρ_i + ρ_j)² ≥ 0, Σ_j K_ij (p_i − p_j) = m_i (ρ*_i − ρ0_i)/(ρ*_i Δt²).
 Unknowns are the fluid and wall particles (rows 0..rows-1); free-surface particles (20) are
-identity rows with p = 0, and their columns drop out of the other rows.
+identity rows with their given pressure, and their columns move to the other rows' right-hand sides.
 """
 
 import time
@@ -24,9 +24,26 @@ from isph.jit import pjit, prange
 
 
 @pjit
-def assemble(rows, m, rho, rest, expansion, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha):
+def surface_depths(n_fluid, surface, x, y, ptr, nbr, dr, depth):
+    """Each free-surface fluid particle's depth under the surface it stands for: half the distance
+    to its nearest fluid particle that is not free surface, at most dr (dr/2 on the lattice; more
+    under a crest, whose columns are stretched upwards). Other entries are left as they are."""
+    for i in prange(n_fluid):
+        if not surface[i]:
+            continue
+        nearest = 4.0 * dr * dr
+        for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
+            j = np.uint32(nbr[k])
+            if j < n_fluid and not surface[j]:
+                nearest = min(nearest, (x[i] - x[j]) ** 2 + (y[i] - y[j]) ** 2)
+        depth[i] = 0.5 * np.sqrt(nearest)
+
+
+@pjit
+def assemble(rows, m, rho, rest, expansion, rho0, dt, surface, ptr, nbr, f, gx, gy, us, vs, alpha, excess):
     """CSR arrays (indptr, indices: int32; data; the diagonal first in each row) and right-hand
-    side of the symmetric PPE.
+    side of the symmetric PPE; ``excess``: the free-surface rows' pressure over the uniform one
+    (`PressureSolver.solve`), which the rows beside them carry to their right-hand sides.
 
     Source: α (ρ0_i − ρ*)/(ρ* Δt²) + (1 − α) (∇·u* − e_i)/Δt; α = 1 is (11), α < 1 blends in the
     velocity-divergence source of Cummins & Rudman (1999) (Asai et al. 2012 use α ≈ 0.01),
@@ -54,6 +71,7 @@ def assemble(rows, m, rho, rest, expansion, rho0, dt, surface, ptr, nbr, f, gx, 
             continue
         diag = 0.0
         div = 0.0
+        boundary = 0.0
         q = s + 1
         for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
             j = np.uint32(nbr[k])
@@ -65,10 +83,12 @@ def assemble(rows, m, rho, rest, expansion, rho0, dt, surface, ptr, nbr, f, gx, 
                     indices[q] = j
                     data[q] = -kij
                     q += 1
+                else:
+                    boundary += kij * excess[j]
         data[s] = diag
         source = (alpha * (rest[i] - rho[i]) / (rho[i] * dt * dt)
                   + (1.0 - alpha) * (div - rho[i] * expansion[i]) / (rho[i] * dt))
-        b[i] = -m[i] * source
+        b[i] = -m[i] * source + boundary
     return indptr, indices, data, b
 
 
@@ -91,15 +111,18 @@ class PressureSolver:
         self.amg = AMGSolver() if method == "amg" else None
         self.report = None
 
-    def solve(self, rows, m, rho, rest, expansion, rho0, dt, surface, pairs, us, vs, alpha, p, p_surface=0.0):
+    def solve(self, rows, m, rho, rest, expansion, rho0, dt, surface, pairs, us, vs, alpha, p, p_surface=0.0,
+              excess=None):
         """Pressure for rows 0..rows-1 into p[:rows], with the rest densities ``rest``, their
-        ``expansion`` (`assemble`) and the water's density ``rho0``; free-surface rows get exactly ``p_surface``.
-        Each row's off-diagonal entries plus its free-surface neighbours' sum to minus its
-        diagonal, so the solution with the surface at p_surface is the one with it at 0, plus
-        p_surface. Returns the `SolveReport`, also kept as ``report``."""
+        ``expansion`` (`assemble`) and the water's density ``rho0``; free-surface rows get exactly
+        ``p_surface`` plus their ``excess`` (none: 0). Each row's off-diagonal entries plus its
+        free-surface neighbours' sum to minus its diagonal, so the solution with the surface at
+        p_surface is the one with it at 0, plus p_surface. Returns the `SolveReport`, also kept as
+        ``report``."""
         t0 = time.perf_counter()
+        over = np.zeros(rows) if excess is None else excess
         indptr, indices, data, b = assemble(rows, m, rho, rest, expansion, rho0, dt, surface, pairs.ptr, pairs.nbr,
-                                            pairs.f, pairs.gx, pairs.gy, us, vs, alpha)
+                                            pairs.f, pairs.gx, pairs.gy, us, vs, alpha, over)
         t1 = time.perf_counter()
         built = self.amg.build_seconds if self.amg else 0.0
         x = p[:rows]  # a view: the solvers update p in place
@@ -115,6 +138,7 @@ class PressureSolver:
             iterations = 1
             residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
         x += p_surface
+        x[surface[:rows]] += over[surface[:rows]]
         setup = (self.amg.build_seconds if self.amg else 0.0) - built
         self.report = SolveReport(int(iterations), float(residual), t1 - t0, setup, time.perf_counter() - t1 - setup)
         return self.report

@@ -213,6 +213,10 @@ class Numerics:
     pressure_gradient: str = _spec("the pressure gradient of (10): Shao & Lo's symmetric form, or the "
                                    "kernel-corrected form over the wet particles (Bonet & Lok 1999)",
                                    "corrected", choices=("symmetric", "corrected"))
+    surface_depth: str = _spec("the free-surface particles' depth under the surface, at which they carry "
+                               "ρ0 g times it (the corrected gradient): dr/2 for all, or each its own, half the "
+                               "distance to its nearest particle under the surface (isph.pressure.surface_depths)",
+                               "spacing", choices=("spacing", "own"))
     wall_velocity: str = _spec("the wall particles' velocity in the PPE's ∇·u* (11): their own, or their own "
                                "plus their fluid neighbours' along the face (a free-slip wall: isph.walls.free_slip)",
                                "slip", choices=("own", "slip"))
@@ -407,6 +411,9 @@ def check_scene(s):
                 _on_the_lattice(f"{key}[{k}].{edge}", getattr(b, edge), dr)
     for k, b in enumerate(s.porous):
         _check_porous(s, k, b)
+    if s.numerics.surface_depth == "own" and s.numerics.pressure_gradient != "corrected":
+        raise SceneError("numerics.surface_depth = 'own' is out of range: allowed only with "
+                         "numerics.pressure_gradient = 'corrected' (the symmetric one holds the surface at 0)")
     if s.initial.kind == "solitary":
         a, d = s.initial.amplitude, s.wave_depth
         if d <= 0:

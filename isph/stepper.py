@@ -16,6 +16,7 @@ import numpy as np
 from isph import operators
 from isph.health import Unstable, inside_or_fail
 from isph.kernels import kernel_value
+from isph.pressure import surface_depths
 
 
 def predictor(s):
@@ -77,10 +78,18 @@ def density_and_surface(s):
 
 def pressure_solve(s):
     """(11), then the dummies mirror their wall particles' pressure. The free-surface particles
-    carry ``s.surface_pressure``."""
+    carry ``s.surface_pressure``, ρ0 g dr/2, or with ``numerics.surface_depth = "own"`` ρ0 g δ_i
+    at their own depth δ_i under the surface (`pressure.surface_depths`)."""
     P, sc = s.particles, s.scene
+    excess = None
+    if sc.numerics.surface_depth == "own":
+        depth = np.full(s.n_rows, 0.5 * sc.numerics.dr)
+        pairs = s.neighbours.pairs
+        surface_depths(s.n_fluid, s.surface, P.x, P.y, pairs.ptr, pairs.nbr, sc.numerics.dr, depth)
+        excess = sc.water.density * sc.water.gravity * (depth - 0.5 * sc.numerics.dr)
     report = s.pressure.solve(s.n_rows, P.m, P.rho, s.rest_density, s.expansion, sc.water.density, s.dt, s.surface,
-                              s.neighbours.pairs, s.us, s.vs, sc.numerics.density_weight, P.p, s.surface_pressure)
+                              s.neighbours.pairs, s.us, s.vs, sc.numerics.density_weight, P.p, s.surface_pressure,
+                              excess)
     if report.residual > max(sc.numerics.tolerance, 1e-12) * 10 or not np.isfinite(report.residual):
         raise Unstable(f"step {s.step}, t = {s.t:.4f} s: pressure solve did not converge "
                        f"(residual {report.residual:.3g} after {report.iterations} iterations)")

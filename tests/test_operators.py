@@ -13,7 +13,7 @@ from isph.neighbours import Grid, find_pairs
 from isph.operators import (corrected_pressure_acceleration, density, position_divergence,
                             pressure_acceleration)
 from isph.particles import lattice_mass
-from isph.pressure import PressureSolver, assemble
+from isph.pressure import PressureSolver, assemble, surface_depths
 from isph.scene import load_scene
 
 DR, RHO0 = 0.01, 1000.0
@@ -44,7 +44,7 @@ def test_laplacian_of_quadratic_field():
     n = x.size
     zeros = np.zeros(n)
     indptr, indices, data, _ = assemble(n, m, np.full(n, RHO0), *rest(n), RHO0, 1e-3, np.zeros(n, bool),
-                                        pairs.ptr, pairs.nbr, pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0)
+                                        pairs.ptr, pairs.nbr, pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0, zeros)
     A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
     laplacian = -(A @ (RHO0 * (x**2 + 2 * y**2))) / m
     assert laplacian[inner] == pytest.approx(6.0, rel=1e-3)
@@ -67,7 +67,7 @@ def test_laplacian_in_pores_is_over_the_waters_density():
     assert rho[inner] == pytest.approx(porosity * RHO0, rel=1e-3)
     indptr, indices, data, _ = assemble(n, m, rho, np.full(n, porosity * RHO0), zeros, RHO0, 1e-3,
                                         np.zeros(n, bool), pairs.ptr, pairs.nbr, pairs.f, pairs.gx, pairs.gy,
-                                        zeros, zeros, 1.0)
+                                        zeros, zeros, 1.0, zeros)
     A = sp.csr_matrix((data, indices, indptr), shape=(n, n))
     laplacian = -(A @ (RHO0 * (x**2 + 2 * y**2))) / m
     assert laplacian[inner] == pytest.approx(6.0, rel=0.05)
@@ -298,7 +298,7 @@ def test_ppe_solvers_agree_with_sparse_direct(method):
     report = PressureSolver(method, 1e-8, 5000).solve(n, m, rho, *rest(n), RHO0, 1e-3, surface, pairs, zeros, zeros,
                                                       1.0, p)
     indptr, indices, data, b = assemble(n, m, rho, *rest(n), RHO0, 1e-3, surface, pairs.ptr, pairs.nbr, pairs.f,
-                                        pairs.gx, pairs.gy, zeros, zeros, 1.0)
+                                        pairs.gx, pairs.gy, zeros, zeros, 1.0, zeros)
     exact = spla.spsolve(sp.csr_matrix((data, indices, indptr), shape=(n, n)).tocsc(), b)
     assert report.residual < 1e-7
     assert np.abs(p - exact).max() < 1e-5 * np.abs(exact).max()
@@ -318,10 +318,48 @@ def test_ppe_with_a_surface_pressure_solves_the_equations_with_the_surface_held_
     PressureSolver("direct", 1e-8, 1).solve(n, m, rho, *rest(n), RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p,
                                             RHO0 * 9.8 * DR / 2)
     indptr, indices, data, b = assemble(n, m, rho, *rest(n), RHO0, 1e-3, np.zeros(n, bool), pairs.ptr, pairs.nbr,
-                                        pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0)
+                                        pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0, zeros)
     full = sp.csr_matrix((data, indices, indptr), shape=(n, n))
     assert np.all(p[surface] == RHO0 * 9.8 * DR / 2)
     assert np.abs((full @ p - b)[~surface]).max() < 1e-9 * np.abs(b).max()
+
+
+def test_ppe_with_each_surface_particle_at_its_own_pressure():
+    """With an ``excess`` on the free-surface rows (``numerics.surface_depth = "own"``) they hold
+    p_surface plus it, and every other row solves the full (11) with those pressures known."""
+    x, y, pairs, m, _ = lattice(30)
+    n = x.size
+    rho = RHO0 * (1 + 0.002 * np.random.default_rng(0).standard_normal(n))
+    surface = y > 0.28
+    zeros = np.zeros(n)
+    excess = np.where(surface, 40.0 * np.sin(7.0 * x), 0.0)
+    p = np.zeros(n)
+    PressureSolver("direct", 1e-8, 1).solve(n, m, rho, *rest(n), RHO0, 1e-3, surface, pairs, zeros, zeros, 1.0, p,
+                                            RHO0 * 9.8 * DR / 2, excess)
+    indptr, indices, data, b = assemble(n, m, rho, *rest(n), RHO0, 1e-3, np.zeros(n, bool), pairs.ptr, pairs.nbr,
+                                        pairs.f, pairs.gx, pairs.gy, zeros, zeros, 1.0, zeros)
+    full = sp.csr_matrix((data, indices, indptr), shape=(n, n))
+    assert p[surface] == pytest.approx(RHO0 * 9.8 * DR / 2 + excess[surface], abs=1e-9)
+    assert np.abs((full @ p - b)[~surface]).max() < 1e-9 * np.abs(b).max()
+
+
+def test_surface_depths_on_the_lattice_under_a_lifted_row_and_alone():
+    """dr/2 where the top row stands a spacing over the next; 0.65 dr where it stands 1.3 dr
+    over it (a crest's stretched column); dr, the cap, for a particle with none under it."""
+    x, y, pairs, m, _ = lattice(30)
+    top = y > 0.29  # the top row alone
+    for lift, expected in ((0.0, 0.5), (0.3, 0.65)):
+        yy = np.where(top, y + lift * DR, y)
+        pairs_lifted = find_pairs(x, yy, H, 0, Grid.covering(-0.05, -0.05, 0.35, 0.35, 2 * H))
+        depth = np.full(x.size, -1.0)
+        surface_depths(x.size, top, x, yy, pairs_lifted.ptr, pairs_lifted.nbr, DR, depth)
+        assert depth[top] == pytest.approx(expected * DR, rel=1e-12)
+        assert np.all(depth[~top] == -1.0)  # left as they were
+    alone = np.array([0.0]), np.array([0.0])
+    depth = np.zeros(1)
+    lone = find_pairs(*alone, H, 0, Grid.covering(-0.05, -0.05, 0.05, 0.05, 2 * H))
+    surface_depths(1, np.array([True]), *alone, lone.ptr, lone.nbr, DR, depth)
+    assert depth[0] == DR
 
 
 def test_diagonal_is_read_at_the_head_of_a_row_or_found_in_it():

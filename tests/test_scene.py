@@ -18,6 +18,7 @@ BAD = [  # (override, words the message must contain)
     ("numerics.interior_divergence=3", "numerics.interior_divergence"),
     ("numerics.solver='gmres'", "numerics.solver"),
     ("numerics.pressure_gradient='conservative'", "numerics.pressure_gradient"),
+    ("numerics.surface_depth='deep'", "numerics.surface_depth"),
     ("numerics.dt=0.05", "numerics.dt"),
     ("numerics.bogus=1", "numerics.bogus"),
     ("water.level=0.5", "water.level"),
@@ -86,6 +87,12 @@ def test_bad_value_is_rejected_with_the_key_named(scenes, scene, override, words
         load_scene(scenes / scene, [override])
     message = str(err.value)
     assert words in message and "\n" not in message
+
+
+def test_own_surface_depth_needs_the_corrected_gradient(scenes):
+    with pytest.raises(SceneError, match="numerics.surface_depth = 'own'"):
+        load_scene(scenes / "solitary_rigid.toml", ["numerics.surface_depth='own'", "numerics.pressure_gradient='symmetric'"])
+    assert load_scene(scenes / "solitary_rigid.toml", ["numerics.surface_depth='own'"])
 
 
 def test_the_euler_wave_has_its_own_velocity_and_the_solitary_limit(scenes):
