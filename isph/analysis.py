@@ -12,7 +12,7 @@ from isph.particles import cell_stretch
 from isph.porous import block_permeability, particle_volume
 from isph.scene import Scene, read_table
 from isph.runup import has_sloping_face, sloping_faces
-from isph.surface import fit_crest, surface_height
+from isph.surface import fit_crest_near, surface_height
 from isph.theory import (SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height,
                          solitary_celerity, synolakis_runup)
 
@@ -45,10 +45,8 @@ def reference_crest_height(scene):
     dr apart: a for (25), whose form the fit has; less than a for the third-order wave, which is
     not a sech² (the crest-height error compares like with like: the convergence page)."""
     a, d, x0, _ = _wave(scene)
-    dr = scene.numerics.dr
-    k0 = np.sqrt(3.0 * a / (4.0 * d**3))
-    stations = np.arange(x0 - 1.44 / k0, x0 + 1.44 / k0, dr)
-    return fit_crest(stations, reference_wave(scene)[0](stations, 0.0), a, x0, k0, dr)[0]
+    elevation = reference_wave(scene)[0]
+    return fit_crest_near(lambda stations: elevation(stations, 0.0), a, x0, d, scene.numerics.dr)[0]
 
 
 def profile(ds, t, spacing=None):

@@ -46,6 +46,12 @@ class Tank:
         return (np.arange(self.points) + 0.5) * self.length / self.points
 
 
+def _mirrored_series(f):
+    """rfft of f and its mirror image along the last axis: the cosine series over the period 2L
+    that the walls' images make (its mode q has wavenumber π q/L, its phase k (x − dx/2))."""
+    return np.fft.rfft(np.concatenate([f, f[..., ::-1]], axis=-1), axis=-1)
+
+
 def _chebyshev(n):
     """Gauss-Lobatto points s_i = cos(π i/n), i = 0..n, and the differentiation matrix on them
     (Trefethen 2000, Spectral Methods in MATLAB, cheb.m)."""
@@ -81,7 +87,7 @@ class Laplace:
     def derivatives(self, f):
         """∂f/∂x and ∂²f/∂x² along the last axis, spectrally, over the walls' mirror images."""
         n = self.tank.points
-        f_hat = np.fft.rfft(np.concatenate([f, f[..., ::-1]], axis=-1), axis=-1)
+        f_hat = _mirrored_series(f)
         ik = 1j * self.k
         ik[-1] = 0.0  # the Nyquist mode has no odd part
         fx = np.fft.irfft(ik * f_hat, 2 * n, axis=-1)[..., :n]
@@ -91,8 +97,7 @@ class Laplace:
     def smooth(self, f):
         """Hou & Li's filter, applied to the mirrored series."""
         n = self.tank.points
-        f_hat = np.fft.rfft(np.concatenate([f, f[::-1]]))
-        return np.fft.irfft(self.filter * f_hat, 2 * n)[:n]
+        return np.fft.irfft(self.filter * _mirrored_series(f), 2 * n)[:n]
 
     def _flat_inverse(self, depth):
         """Per cosine mode, the inverse of Φ_σσ/depth² − k² Φ on the rows under the surface, its
@@ -107,8 +112,7 @@ class Laplace:
 
     def _apply_flat_inverse(self, r):
         n = self.tank.points
-        r_hat = np.fft.rfft(np.concatenate([r, r[:, ::-1]], axis=1), axis=1)
-        out = np.einsum("qij,jq->iq", self.flat_inverse, r_hat)
+        out = np.einsum("qij,jq->iq", self.flat_inverse, _mirrored_series(r))
         return np.fft.irfft(out, 2 * n, axis=1)[:, :n]
 
     def surface_velocity(self, eta, phi):
@@ -185,7 +189,7 @@ def surface_potential(tank, u):
     mean's part exactly)."""
     n = tank.points
     half = tank.length / (2 * n)  # the series' phase is k (x − dx/2): its first sample is at dx/2
-    u_hat = np.fft.rfft(np.concatenate([u, u[::-1]])) / (2 * n)
+    u_hat = _mirrored_series(u) / (2 * n)
     k = np.pi * np.arange(1, n) / tank.length
     waves = np.exp(1j * np.outer(tank.x - half, k)) - np.exp(-1j * half * k)
     return u_hat[0].real * tank.x + (2.0 * u_hat[1:n] * waves / (1j * k)).real.sum(axis=1)
@@ -194,7 +198,7 @@ def surface_potential(tank, u):
 def elevation_at(tank, eta, points):
     """η at any points of the tank, summed from its mirrored series (spectral interpolation)."""
     n = tank.points
-    e_hat = np.fft.rfft(np.concatenate([eta, eta[::-1]])) / (2 * n)
+    e_hat = _mirrored_series(eta) / (2 * n)
     weight = np.full(n + 1, 2.0)
     weight[0], weight[-1] = 1.0, 0.0
     k = np.pi * np.arange(n + 1) / tank.length
@@ -256,13 +260,11 @@ def scene_start(scene):
 def crest(tank, eta, dr):
     """Crest height and position as `isph.surface.crest` fits them: H sech²(k (x − x_c)) on stations
     dr apart over the peak ± 1.44/k0, k0 = √(3H/(4d³)) from the peak."""
-    from isph.surface import fit_crest
+    from isph.surface import fit_crest_near
 
     top = int(np.argmax(eta))
-    peak, x_peak = float(eta[top]), float(tank.x[top])
-    k0 = np.sqrt(3.0 * peak / (4.0 * tank.depth**3))
-    stations = np.arange(x_peak - 1.44 / k0, x_peak + 1.44 / k0, dr)
-    return fit_crest(stations, elevation_at(tank, eta, stations), peak, x_peak, k0, dr)
+    return fit_crest_near(lambda stations: elevation_at(tank, eta, stations), float(eta[top]), float(tank.x[top]),
+                          tank.depth, dr)
 
 
 def write_flow(scene, path):

@@ -120,9 +120,9 @@ class PressureSolver:
         p_surface is the one with it at 0, plus p_surface. Returns the `SolveReport`, also kept as
         ``report``."""
         t0 = time.perf_counter()
-        over = np.zeros(rows) if excess is None else excess
         indptr, indices, data, b = assemble(rows, m, rho, rest, expansion, rho0, dt, surface, pairs.ptr, pairs.nbr,
-                                            pairs.f, pairs.gx, pairs.gy, us, vs, alpha, over)
+                                            pairs.f, pairs.gx, pairs.gy, us, vs, alpha,
+                                            np.zeros(rows) if excess is None else excess)
         t1 = time.perf_counter()
         built = self.amg.build_seconds if self.amg else 0.0
         x = p[:rows]  # a view: the solvers update p in place
@@ -138,7 +138,8 @@ class PressureSolver:
             iterations = 1
             residual = float(np.linalg.norm(b - A @ x) / max(np.linalg.norm(b), 1e-300))
         x += p_surface
-        x[surface[:rows]] += over[surface[:rows]]
+        if excess is not None:
+            x[surface[:rows]] += excess[surface[:rows]]
         setup = (self.amg.build_seconds if self.amg else 0.0) - built
         self.report = SolveReport(int(iterations), float(residual), t1 - t0, setup, time.perf_counter() - t1 - setup)
         return self.report

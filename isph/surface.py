@@ -83,10 +83,17 @@ def crest(x, y, dr, h, kernel, level, depth, volume=None):
     eta = surface_height(x, y, coarse, dr, h, kernel, volume) - level
     k_peak = int(np.nanargmax(eta))
     peak, x_peak = max(eta[k_peak], dr), coarse[k_peak]
+    return fit_crest_near(lambda stations: surface_height(x, y, stations, dr, h, kernel, volume) - level,
+                          peak, x_peak, depth, dr)
+
+
+def fit_crest_near(elevation, peak, x_peak, depth, dr):
+    """`fit_crest` on stations dr apart over x_peak ± 1.44/k0, k0 = √(3 peak/(4d³)), with η at them
+    from ``elevation(stations)``: the fit of `crest`, of a potential flow's crest and of the
+    reference wave's own."""
     k0 = np.sqrt(3.0 * peak / (4.0 * depth**3))
     stations = np.arange(x_peak - 1.44 / k0, x_peak + 1.44 / k0, dr)
-    eta = surface_height(x, y, stations, dr, h, kernel, volume) - level
-    return fit_crest(stations, eta, peak, x_peak, k0, dr)
+    return fit_crest(stations, elevation(stations), peak, x_peak, k0, dr)
 
 
 def fit_crest(stations, eta, peak, x_peak, k0, dr):

@@ -2,6 +2,8 @@
 exact solution it knows nothing of, travels unchanged at its own speed; mass and energy are kept;
 the paper's start is (26)'s velocity; scenes it cannot hold are refused."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -10,7 +12,7 @@ from isph.euler_wave import euler_celerity, euler_elevation, euler_surface_poten
 from isph.potential_flow import Laplace, Tank, crest, elevation_at, energy, evolve, surface_potential
 from isph.theory import solitary_elevation
 
-ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parent.parent
 A, D, G = 0.06, 0.2, 9.8  # the paper's wave
 
 
