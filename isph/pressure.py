@@ -24,10 +24,14 @@ from isph.jit import pjit, prange
 
 
 @pjit
-def surface_depths(n_fluid, surface, x, y, ptr, nbr, dr, depth):
+def surface_depths(n_fluid, surface, x, y, ptr, nbr, w, w0, dr, depth):
     """Each free-surface fluid particle's depth under the surface it stands for: half the distance
     to its nearest fluid particle that is not free surface, at most dr (dr/2 on the lattice; more
-    under a crest, whose columns are stretched upwards). Other entries are left as they are."""
+    under a crest, whose columns are stretched upwards), averaged with the kernel W (``w`` a pair's,
+    ``w0`` W(0)) over the particle and its free-surface neighbours: the depth changes over a wave,
+    not from one particle to the next, and the particles' jitter, unsmoothed, stirs the still tank
+    (README, the numerical method). Other entries are left as they are."""
+    half = np.zeros(n_fluid)
     for i in prange(n_fluid):
         if not surface[i]:
             continue
@@ -36,7 +40,18 @@ def surface_depths(n_fluid, surface, x, y, ptr, nbr, dr, depth):
             j = np.uint32(nbr[k])
             if j < n_fluid and not surface[j]:
                 nearest = min(nearest, (x[i] - x[j]) ** 2 + (y[i] - y[j]) ** 2)
-        depth[i] = 0.5 * np.sqrt(nearest)
+        half[i] = 0.5 * np.sqrt(nearest)
+    for i in prange(n_fluid):
+        if not surface[i]:
+            continue
+        total = w0 * half[i]
+        weight = w0
+        for k in range(np.uint64(ptr[i]), np.uint64(ptr[i + 1])):
+            j = np.uint32(nbr[k])
+            if j < n_fluid and surface[j]:
+                total += w[k] * half[j]
+                weight += w[k]
+        depth[i] = total / weight
 
 
 @pjit

@@ -215,7 +215,8 @@ class Numerics:
                                    "corrected", choices=("symmetric", "corrected"))
     surface_depth: str = _spec("the free-surface particles' depth under the surface, at which they carry "
                                "ρ0 g times it (the corrected gradient): dr/2 for all, or each its own, half the "
-                               "distance to its nearest particle under the surface (isph.pressure.surface_depths)",
+                               "distance to its nearest particle under the surface averaged over the surface "
+                               "(isph.pressure.surface_depths)",
                                "spacing", choices=("spacing", "own"))
     wall_velocity: str = _spec("the wall particles' velocity in the PPE's ∇·u* (11): their own, or their own "
                                "plus their fluid neighbours' along the face (a free-slip wall: isph.walls.free_slip)",

@@ -85,7 +85,8 @@ def pressure_solve(s):
     if sc.numerics.surface_depth == "own":
         depth = np.full(s.n_rows, 0.5 * sc.numerics.dr)
         pairs = s.neighbours.pairs
-        surface_depths(s.n_fluid, s.surface, P.x, P.y, pairs.ptr, pairs.nbr, sc.numerics.dr, depth)
+        surface_depths(s.n_fluid, s.surface, P.x, P.y, pairs.ptr, pairs.nbr, pairs.w, kernel_value(s.kernel, 0.0, s.h),
+                       sc.numerics.dr, depth)
         excess = sc.water.density * sc.water.gravity * (depth - 0.5 * sc.numerics.dr)
     report = s.pressure.solve(s.n_rows, P.m, P.rho, s.rest_density, s.expansion, sc.water.density, s.dt, s.surface,
                               s.neighbours.pairs, s.us, s.vs, sc.numerics.density_weight, P.p, s.surface_pressure,

@@ -347,19 +347,46 @@ def test_surface_depths_on_the_lattice_under_a_lifted_row_and_alone():
     """dr/2 where the top row stands a spacing over the next; 0.65 dr where it stands 1.3 dr
     over it (a crest's stretched column); dr, the cap, for a particle with none under it."""
     x, y, pairs, m, _ = lattice(30)
+    w0 = kernel_value(0, 0.0, H)
     top = y > 0.29  # the top row alone
     for lift, expected in ((0.0, 0.5), (0.3, 0.65)):
         yy = np.where(top, y + lift * DR, y)
-        pairs_lifted = find_pairs(x, yy, H, 0, Grid.covering(-0.05, -0.05, 0.35, 0.35, 2 * H))
+        lifted = find_pairs(x, yy, H, 0, Grid.covering(-0.05, -0.05, 0.35, 0.35, 2 * H))
         depth = np.full(x.size, -1.0)
-        surface_depths(x.size, top, x, yy, pairs_lifted.ptr, pairs_lifted.nbr, DR, depth)
+        surface_depths(x.size, top, x, yy, lifted.ptr, lifted.nbr, lifted.w, w0, DR, depth)
         assert depth[top] == pytest.approx(expected * DR, rel=1e-12)
         assert np.all(depth[~top] == -1.0)  # left as they were
     alone = np.array([0.0]), np.array([0.0])
     depth = np.zeros(1)
     lone = find_pairs(*alone, H, 0, Grid.covering(-0.05, -0.05, 0.05, 0.05, 2 * H))
-    surface_depths(1, np.array([True]), *alone, lone.ptr, lone.nbr, DR, depth)
+    surface_depths(1, np.array([True]), *alone, lone.ptr, lone.nbr, lone.w, w0, DR, depth)
     assert depth[0] == DR
+
+
+def test_surface_depths_are_averaged_over_the_surface_with_the_kernel():
+    """One top-row particle lifted by 0.3 dr stands 0.65 dr over the row under it, its row 0.5 dr:
+    the kernel average gives it less than 0.65 dr and its surface neighbours within 2h more than
+    0.5 dr, those farther 0.5 dr, and the sum of depth × Σ W over the row is kept (W symmetric)."""
+    x, y, _, _, _ = lattice(30)
+    w0 = kernel_value(0, 0.0, H)
+    top = y > 0.29
+    lifted = top & (np.abs(x - 0.155) < 1e-9)
+    yy = np.where(lifted, y + 0.3 * DR, y)
+    pairs = find_pairs(x, yy, H, 0, Grid.covering(-0.05, -0.05, 0.35, 0.35, 2 * H))
+    depth = np.full(x.size, -1.0)
+    surface_depths(x.size, top, x, yy, pairs.ptr, pairs.nbr, pairs.w, w0, DR, depth)
+    near = top & ~lifted & (np.hypot(x - 0.155, yy - yy[lifted]) < 2 * H)
+    far = top & ~lifted & ~near
+    assert 0.5 * DR < depth[lifted][0] < 0.65 * DR
+    assert np.all(depth[near] > 0.5 * DR) and near.sum() == 4
+    assert depth[far] == pytest.approx(0.5 * DR, rel=1e-12)
+    row = np.flatnonzero(top)
+    weight = np.full(x.size, w0)  # Σ W over each particle and its surface neighbours
+    for i in row:
+        js = pairs.nbr[pairs.ptr[i]:pairs.ptr[i + 1]]
+        weight[i] += np.sum(pairs.w[pairs.ptr[i]:pairs.ptr[i + 1]][top[js]])
+    half = np.where(lifted, 0.65 * DR, 0.5 * DR)
+    assert np.sum(weight[row] * depth[row]) == pytest.approx(np.sum(weight[row] * half[row]), rel=1e-12)
 
 
 def test_diagonal_is_read_at_the_head_of_a_row_or_found_in_it():
