@@ -48,6 +48,12 @@ sweeps:
     values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
     overrides: ["numerics.dt=0", "numerics.shifting=true", "initial.theory=euler"]
     proportional: {numerics.dt_max: 0.1}   # as the convergence sweep's
+  convergence_euler_own_depth:  # the same with each free-surface particle at its own depth (the convergence page)
+    cases: [solitary_exact]
+    key: numerics.dr
+    values: [0.02, 0.0125, 0.01, 0.008, 0.006666666666666667, 0.005]
+    overrides: ["numerics.dt=0", "numerics.shifting=true", "initial.theory=euler", "numerics.surface_depth=own"]
+    proportional: {numerics.dt_max: 0.1}   # as the convergence sweep's
   convergence_no_shifting:   # the same without shifting
     cases: [solitary_exact]
     key: numerics.dr

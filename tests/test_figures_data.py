@@ -279,13 +279,13 @@ def test_water_into_a_dry_porous_box():
 
 
 CONVERGENCE_SWEEPS = [("convergence", "solitary_exact"), ("convergence_no_shifting", "solitary_exact"),
-                      ("convergence_euler", "solitary_exact"),
+                      ("convergence_euler", "solitary_exact"), ("convergence_euler_own_depth", "solitary_exact"),
                       ("dr", "solitary_rigid"), ("dr_no_shifting", "solitary_rigid"),
                       ("dr", "solitary_porous"), ("dr_no_shifting", "solitary_porous")]
 
 
 def test_convergence_page_tables():
-    """The convergence page's figure and tables: each of its seven sweeps has two or more finished
+    """The convergence page's figure and tables: each of its eight sweeps has two or more finished
     spacings with finite errors, and an observed order and a Richardson limit; the shifted runs
     keep the water's volume Σ m/ρ within the issue's 1 %."""
     rows = table("convergence")
@@ -316,12 +316,12 @@ def test_the_exact_cases_step_is_refined_with_the_spacing():
 
 
 def test_convergence_page_shows_the_exact_cases_numbers():
-    """The finest spacing's error of the third-order and the Euler starts, and the ratio of the
-    step's cap to dr."""
+    """The finest spacing's error of the third-order and the Euler starts (the latter with the
+    surface particles at dr/2 and at their own depth), and the ratio of the step's cap to dr."""
     html = (ROOT / "book" / "_build" / "html" / "convergence.html").read_text()
     exact = [r for r in table("convergence") if r["case"] == "solitary_exact"]
     assert f"{float(exact[0]['dt_max']) / float(exact[0]['dr']):.3g} s/m" in html
-    for sweep in ("convergence", "convergence_euler"):
+    for sweep in ("convergence", "convergence_euler", "convergence_euler_own_depth"):
         finest = min((r for r in table("convergence") if r["sweep"] == sweep and r["status"] == "complete"),
                      key=lambda r: float(r["dr"]))
         assert f"{float(finest['error_percent']):.2f}" in html, sweep

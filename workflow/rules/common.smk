@@ -81,7 +81,7 @@ def sweep_runs(*sweeps):
 TABLES = {"interface": [c for c in ["solitary_porous"] if c in RUNS] + sweep_runs("interface_width", "interface_model"),
           "dr": sweep_runs("dr"), "tolerance": sweep_runs("tolerance"),
           "courant": sweep_runs("courant", "courant_dam_break"), "dam_break_dr": sweep_runs("dr_dam_break"),
-          "convergence": sweep_runs("convergence", "convergence_euler", "convergence_no_shifting", "dr", "dr_no_shifting",
-                                    "surface_depth"),
+          "convergence": sweep_runs("convergence", "convergence_euler", "convergence_euler_own_depth",
+                                    "convergence_no_shifting", "dr", "dr_no_shifting", "surface_depth"),
           "runup": [n for n in SIMULATED if SCENES[n].name == "runup"]}  # both heights, every spacing
 TABLE_FILES = expand("results/tables/{table}.csv", table=[*TABLES, "orders"])  # orders: from the convergence table
