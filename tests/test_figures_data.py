@@ -302,6 +302,20 @@ def test_convergence_page_tables():
             assert float(r["water_volume_change_percent"]) < 1.0, r["run"]
 
 
+def test_each_richardson_limit_is_at_its_methods_order():
+    """A sweep's Richardson limit is taken at the order of the exact case's sweep run with the same
+    shifting and surface depth: the own-depth sweeps at the own-depth Euler start's, the rest at
+    the third-order start's with or without shifting."""
+    rows = table("convergence")
+    orders = {(r["sweep"], r["case"]): r for r in table("orders")}
+    method = {("True", "spacing"): "convergence", ("False", "spacing"): "convergence_no_shifting",
+              ("True", "own"): "convergence_euler_own_depth"}
+    for (sweep, case), row in orders.items():
+        run = next(r for r in rows if (r["sweep"], r["case"]) == (sweep, case))
+        exact = orders[method[run["shifting"], run["surface_depth"]], "solitary_exact"]
+        assert float(row["richardson_order"]) == float(exact["order"]), (sweep, case)
+
+
 def test_the_exact_cases_step_is_refined_with_the_spacing():
     """The exact case's sweeps refine the step's cap with dr (a convergence study refines time with
     space, the convergence page): one ratio Δt_max/dr over each sweep, and no run's mean step above

@@ -63,11 +63,13 @@ def _ratio(summary):
 
 
 def _convergence_row(name, summary):
-    """A dr-sweep run: its sweep, whether it shifts, its errors and the pressure solve's effort."""
+    """A dr-sweep run: its sweep, whether it shifts, the surface particles' depth, its errors and the
+    pressure solve's effort."""
     rigid = summary.get("rigid", {})
     return {"run": name, "sweep": name.split("__")[0], "case": summary["scene"]["name"],
             "dr": summary["scene"]["numerics"]["dr"], "shifting": summary["scene"]["numerics"]["shifting"],
             "shifting_coefficient": summary["scene"]["numerics"]["shifting_coefficient"],
+            "surface_depth": summary["scene"]["numerics"]["surface_depth"],
             "status": summary["status"], "error_percent": _error(summary),
             "celerity_error_percent": rigid.get("celerity_error_percent"),
             "profile_rms": rigid.get("profile_rms_over_a", {}).get(CONVERGENCE_TIME),
@@ -90,8 +92,8 @@ def _whole(cells):
 def _orders(rows):
     """Per sweep and case, over its complete runs: the observed order of the height error with its
     standard error, whether the error falls at every refinement, and the Richardson limit of the
-    mean height ratio from the two finest spacings, at the method's order: the exact case's, with
-    shifting as the sweep has it."""
+    mean height ratio from the two finest spacings, at the method's order: the exact case's sweep
+    with shifting and the surface particles' depth as the sweep has them."""
     def complete(key):
         return sorted((r for r in rows if (r["sweep"], r["case"]) == key and r["status"] == "complete"),
                       key=lambda r: -r["dr"])
@@ -100,14 +102,15 @@ def _orders(rows):
         done = [r for r in complete(key) if not whole_crest or _whole(r["crest_cells"])]
         return observed_order([r["dr"] for r in done], [r["error_percent"] for r in done])
 
-    method = {True: order_of(("convergence", "solitary_exact")),
-              False: order_of(("convergence_no_shifting", "solitary_exact"))}
+    method = {(True, "spacing"): order_of(("convergence", "solitary_exact")),
+              (False, "spacing"): order_of(("convergence_no_shifting", "solitary_exact")),
+              (True, "own"): order_of(("convergence_euler_own_depth", "solitary_exact"))}
     out = []
     for key in dict.fromkeys((r["sweep"], r["case"]) for r in rows):
         done = complete(key)
         errors = [r["error_percent"] for r in done]
         order, order_error = order_of(key)
-        p, p_error = method[bool(done and done[0]["shifting"])]
+        p, p_error = method[(done[0]["shifting"], done[0]["surface_depth"])] if done else (float("nan"),) * 2
         limit, limit_error = richardson([r["dr"] for r in done], [r["height_ratio"] for r in done], p, p_error)
         whole, whole_error = order_of(key, whole_crest=True)
         out.append({"sweep": key[0], "case": key[1], "points": len(done),
