@@ -280,12 +280,12 @@ def test_water_into_a_dry_porous_box():
 
 CONVERGENCE_SWEEPS = [("convergence", "solitary_exact"), ("convergence_no_shifting", "solitary_exact"),
                       ("convergence_euler", "solitary_exact"), ("convergence_euler_own_depth", "solitary_exact"),
-                      ("dr", "solitary_rigid"), ("dr_no_shifting", "solitary_rigid"),
+                      ("dr", "solitary_rigid"), ("dr_no_shifting", "solitary_rigid"), ("surface_depth", "solitary_rigid"),
                       ("dr", "solitary_porous"), ("dr_no_shifting", "solitary_porous")]
 
 
 def test_convergence_page_tables():
-    """The convergence page's figure and tables: each of its eight sweeps has two or more finished
+    """The convergence page's figure and tables: each of its nine sweeps has two or more finished
     spacings with finite errors, and an observed order and a Richardson limit; the shifted runs
     keep the water's volume Σ m/ρ within the issue's 1 %."""
     rows = table("convergence")
