@@ -12,4 +12,5 @@ chapters:
   - file: convergence
   - file: cost
   - file: stability
+  - file: bars
   - file: reproduce

@@ -10,6 +10,24 @@ from myst_nb import glue
 RESULTS = Path(os.environ.get("ISPH_RESULTS", Path(__file__).resolve().parent.parent / "results"))
 
 
+BARS = {  # the issues' bars (`issues show N`), which the pages and the bars page hold the results to
+    "exact_finest": 0.5,     # %: the exact case's crest-height error at dr = 0.005 m (issue 15)
+    "exact_order": 1.0,      # its observed order of accuracy, at least (issue 15)
+    "exact_celerity": 0.5,   # %: its celerity error at dr = 0.01 m (issue 15)
+    "rigid": 1.0,            # %: the rigid case's crest-height error against (25) at dr = 0.01 m (issue 15)
+    "porous": 1.5,           # %: the porous case's height error against (27) at dr = 0.01 m (issue 15)
+    "profile_rms": 0.071 / 2,  # a: the rigid case's profile RMS at 1.2 s, half the 0.071 a before shifting (issue 15)
+    "ppe_finest": 12.0,      # PPE iterations a step at dr = 0.005 m, on average (issue 15)
+    "still_speed": 5e-3,     # m/s: max |u| after 1 s of still water, flat or sloping bed (issues 15, 18)
+    "bed_pressure": 2.0,     # %: the still tank's bed pressure from ρ0 g d (issue 15)
+    "volume": 1.0,           # %: the water's volume Σ m/ρ from its start (issues 15, 16)
+    "liu_rms": 0.01,         # m: RMS from Liu et al.'s measured surface at each time, finest spacing (issue 16)
+    "paddle_height": 3.0,    # %: the paddle's wave at the gauges against H, dr = 0.01 m (issue 18)
+    "paddle_celerity": 1.0,  # %: its celerity against √(g(d + H)), dr = 0.01 m (issue 18)
+    "runup": 10.0,           # %: R against Synolakis's law at the finest spacing run (issue 18)
+}
+
+
 def run_file(name):
     path = RESULTS / "runs" / f"{name}.nc"
     if not path.is_file():
@@ -19,6 +37,21 @@ def run_file(name):
 
 def summary(name):
     return json.loads((RESULTS / "summaries" / f"{name}.json").read_text())
+
+
+def liu_by_spacing():
+    """Liu et al.'s dam break at each spacing run (the case and the sweep `pores_dr`), coarsest
+    first: dr, status, wall time and the RMS difference from the measurement at each time (cm)."""
+    import pandas as pd
+
+    rows = []
+    for name in ["porous_dam_break"] + sorted(p.stem for p in (RESULTS / "runs").glob("pores_dr__porous_dam_break__*.nc")):
+        s = summary(name)
+        row = {"dr": s["scene"]["numerics"]["dr"], "status": s["status"], "wall_seconds": s["wall_seconds"],
+               "water_volume_change_percent": s["water_volume_change_percent"]}
+        row.update({f"rms_cm_{float(t):g}s": 100 * c["rms"] for t, c in sorted(s.get("measured_surface", {}).items())})
+        rows.append(row)
+    return pd.DataFrame(rows).sort_values("dr", ascending=False)
 
 
 def finite(value, what):
@@ -68,6 +101,7 @@ HEADERS = {  # column: header with its units
     "A": "shifting coefficient A",
     "flow_error_percent": "height error against the potential flow (%)", "flow_ratio": "H / H_flow (mean)",
     "flow_celerity_error_percent": "celerity against the potential flow's (%)",
+    "issue": "issue", "check": "check", "bar": "bar", "measured": "measured", "met": "met", "page": "page",
 }
 
 

@@ -4,6 +4,7 @@ numbers are finite, and what the pages say of them holds."""
 
 import csv
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -536,3 +537,34 @@ def test_runup_page():
         float(beach["max_speed"].values[np.argmin(np.abs(beach["sample_time"].values - end))]), rel=1e-6)
     assert beach["runup"].values[0] == pytest.approx(0.0, abs=1e-12)
     assert np.nanmax(np.abs(beach["runup"].values)) < beach.attrs["scene"].numerics.dr
+
+
+def _table_rows(html):
+    """The cells of each body row of the page's tables, as text."""
+    return [[re.sub(r"<[^>]+>", "", cell).strip() for cell in re.findall(r"<td>(.*?)</td>", row, re.S)]
+            for row in re.findall(r"<tr>(.*?)</tr>", html, re.S)]
+
+
+def test_bars_page_holds_the_results_to_the_issues_bars():
+    """The bars page: each row a yes or no; the paper's two cases, the paddle's wave and the still
+    beach read from their summaries and runs, each against the bar its issue sets (15: 1.0 % and
+    1.5 %; 18: 3 % and 5 mm/s); its count of the bars met is its table's."""
+    html = (ROOT / "book" / "_build" / "html" / "bars.html").read_text()
+    rows = {cells[1]: cells for cells in _table_rows(html) if len(cells) == 6}
+    assert rows and all(cells[4] in ("yes", "no") for cells in rows.values())
+
+    def row(*words):
+        (cells,) = [c for check, c in rows.items() if all(w in check for w in words)]
+        return cells[3], cells[4]
+
+    rigid = summary("solitary_rigid")["rigid"]["crest_height_mre_percent"]
+    assert row("rigid case against (25)") == (f"{rigid:.3f}", "yes" if rigid <= 1.0 else "no")
+    porous = summary("solitary_porous")["porous"]["height_mre_percent"]
+    assert row("porous case against (27)") == (f"{porous:.3f}", "yes" if porous <= 1.5 else "no")
+    paddle = summary("paddle_solitary")["paddle"]["height_error_percent_max"]
+    assert row("paddle's wave", "largest height") == (f"{paddle:.2f}", "yes" if paddle <= 3.0 else "no")
+    beach = open_result(RESULTS / "runs" / "still_beach.nc")
+    speed = float(beach["max_speed"].values[beach["sample_time"].values >= 1.0 - 1e-9].max())
+    assert row("still beach") == (f"{1e3 * speed:.1f}", "yes" if speed <= 5e-3 else "no")
+    met = sum(cells[4] == "yes" for cells in rows.values())
+    assert f"{met} of {len(rows)} bars met." in html
