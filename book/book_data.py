@@ -39,6 +39,12 @@ def summary(name):
     return json.loads((RESULTS / "summaries" / f"{name}.json").read_text())
 
 
+def speed_after(ds, t=1.0):
+    """The fastest fluid particle of a run's samples from t on (m/s): still water's speed "after
+    1 s", which BARS["still_speed"] bounds."""
+    return float(ds["max_speed"].values[ds["sample_time"].values >= t - 1e-9].max())
+
+
 def liu_by_spacing():
     """Liu et al.'s dam break at each spacing run (the case and the sweep `pores_dr`), coarsest
     first: dr, status, wall time and the RMS difference from the measurement at each time (cm)."""
