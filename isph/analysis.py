@@ -156,6 +156,13 @@ def water_volume_change(ds):
     return float(100.0 * np.max(np.abs(volume / volume[0] - 1.0)))
 
 
+def over_the_walls(ds):
+    """How far the water rose over the top of the tank's walls (m; the tank has no lid): the
+    greatest sample of the highest particle (`water_top`) less tank.height, 0 where it stayed
+    below it."""
+    return max(float(np.nanmax(ds["water_top"].values)) - ds.attrs["scene"].tank.height, 0.0)
+
+
 def settled_level(ds, last=0.5):
     """Mean surface height above the tank's bottom at the gauges over the run's last ``last`` s."""
     late = ds["sample_time"].values >= ds.attrs["scene"].numerics.t_end - last

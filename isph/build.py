@@ -68,7 +68,7 @@ def build(scene):
         scene=scene, particles=P, n_fluid=n_fluid, n_rows=n_rows, h=h, kernel=kernel,
         neighbours=NeighbourList(h, kernel, grid, skin, n_rows),
         pressure=PressureSolver(numerics.solver, numerics.tolerance, numerics.max_iterations),
-        surface_pressure=surface_pressure(scene), health=Health(max_speed),
+        surface_pressure=surface_pressure(scene), health=Health(max_speed, numerics.max_volume_change),
         xs=P.x.copy(), ys=P.y.copy(), us=P.u.copy(), vs=P.v.copy(), ax=np.zeros(P.n), ay=np.zeros(P.n),
         surface=np.zeros(P.n, bool), rest_density=np.full(P.n, scene.water.density),
         expansion=np.zeros(P.n), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),

@@ -1,6 +1,7 @@
-"""The run's health: a step that leaves a non-finite value, a particle out of the tank or inside a
-solid, or a speed above the bound stops the run with a one-line message saying when, where and
-why."""
+"""The run's health: a step that leaves a non-finite value, a particle out of the tank (through a
+wall or the bed, or over a wall's top) or inside a solid, or a speed above the bound, or a sample
+whose water volume has moved beyond its bound, stops the run with a one-line message saying when,
+where and why."""
 
 from dataclasses import dataclass
 
@@ -16,6 +17,8 @@ class Unstable(RuntimeError):
 @dataclass
 class Health:
     max_speed: float  # m/s: a faster fluid particle stops the run (numerics.max_speed)
+    max_volume_change: float  # %: a larger change of the water's volume stops it (numerics.max_volume_change)
+    start_volume: float = float("nan")  # the water's volume at the first sample
 
 
 def health_check(s):
@@ -54,14 +57,39 @@ def _first_unwell(u, v, p, bound):
     return bad, fast
 
 
+def volume_or_fail(s, volume):
+    """Fail if the water's ``volume`` (the sampled water_volume) is further from the first sample's
+    than the bound: the particles no longer hold the water incompressible. The run's densest or
+    sparsest particle away from the surface, the furthest from its rest density, says where."""
+    health = s.health
+    if not np.isfinite(health.start_volume):
+        health.start_volume = volume
+        return
+    change = 100.0 * (volume / health.start_volume - 1.0)
+    if health.max_volume_change and abs(change) > health.max_volume_change:
+        P, nf = s.particles, s.n_fluid
+        off = np.where(s.surface[:nf], 0.0, np.abs(P.rho[:nf] / s.rest_density[:nf] - 1.0))
+        i = int(np.argmax(off))
+        raise Unstable(f"{_when(s)}: the water's volume has changed by {change:+.2f} % since the start, beyond the "
+                       f"bound {health.max_volume_change:g} % (numerics.max_volume_change); furthest from its rest "
+                       f"density, particle {i} at ({P.x[i]:.4f}, {P.y[i]:.4f}) m, ρ = {P.rho[i]:.1f} kg/m³")
+
+
 def inside_or_fail(s, x, y, what, margin=0.0):
-    """Fail if a fluid particle is not inside the tank (shrunk by ``margin``; < 0 widens it)."""
+    """Fail if a fluid particle is not between the tank's walls and above its bed (the tank shrunk
+    by ``margin``; < 0 widens it). The tank has no lid: water thrown above its walls' top
+    (tank.height) falls back, unless it has passed over a wall, which the message says."""
     nf, L, H = s.n_fluid, s.scene.tank.length, s.scene.tank.height
     xf, yf = x[:nf], y[:nf]
-    out = np.flatnonzero(~((xf > margin) & (xf < L - margin) & (yf > margin) & (yf < H - margin)))
+    out = np.flatnonzero(~((xf > margin) & (xf < L - margin) & (yf > margin)))
     if out.size:
         i = out[0]
-        raise Unstable(f"{_when(s)}: particle {i} left the tank ({what} ({xf[i]:.4f}, {yf[i]:.4f}) m)")
+        where = f"({what} ({xf[i]:.4f}, {yf[i]:.4f}) m)"
+        if yf[i] >= H:
+            side = "left" if xf[i] <= margin else "right"
+            raise Unstable(f"{_when(s)}: particle {i} spilled over the tank's {side} wall, above its top at "
+                           f"tank.height = {H:g} m {where}")
+        raise Unstable(f"{_when(s)}: particle {i} left the tank {where}")
 
 
 def _when(s):

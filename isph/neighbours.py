@@ -52,6 +52,12 @@ class Grid:
         return cls(xmin, ymin, side, int(np.ceil((xmax - xmin) / side)) + 1,
                    int(np.ceil((ymax - ymin) / side)) + 1)
 
+    def reaching(self, top):
+        """This grid, or one with more rows above it, the same cells numbered the same, whose rows
+        reach above ``top``: water thrown over the tank's walls (the tank has no lid)."""
+        rows = int((top - self.y0) / self.side) + 1
+        return self if rows <= self.ny else Grid(self.x0, self.y0, self.side, self.nx, rows)
+
     def contains(self, x, y):
         """Mask of the particles inside the box the cells cover."""
         return ((x >= self.x0) & (y >= self.y0) & (x < self.x0 + self.nx * self.side)
@@ -216,5 +222,6 @@ class NeighbourList:
     def update(self, x, y):
         """The pairs at (x, y)."""
         if self.pairs is None or not refresh_pairs(self.pairs, x, y, self.h, self.kernel):
+            self.grid = self.grid.reaching(y.max())
             self.pairs = find_pairs(x, y, self.h, self.kernel, self.grid, self.rows, self.buffers, self.skin)
         return self.pairs

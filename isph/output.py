@@ -52,6 +52,8 @@ SAMPLE_SERIES = {
                      "their rest density (per metre of width)"),
     "max_speed": ("m s-1", "largest fluid speed"),
     "front_x": ("m", "surge front: the largest x of a fluid particle"),
+    "water_top": ("m", "height of the highest fluid particle (above tank.height: water thrown over the top "
+                       "of the walls of the tank, which has no lid)"),
     "runup": ("m", "run-up: the highest wet point of the sloping faces above the still-water level "
                      "(isph.runup; NaN without one)"),
     "paddle_x": ("m", "position of the wavemaker's face (NaN without one)"),

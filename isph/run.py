@@ -16,7 +16,7 @@ from isph.particles import cell_stretch
 from isph.porous import particle_volume
 from isph.probes import probe_pressure
 from isph.runup import runup, sloping_faces
-from isph.health import Unstable
+from isph.health import Unstable, volume_or_fail
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
 
@@ -76,9 +76,11 @@ def _sample(writer, state):
                             np.arange(rows) < nf, state.h, state.kernel)
     writer.sample(gauges, probes, sample_time=state.t, crest_height=height, crest_x=position,
                   fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()),
+                  water_top=float(y.max()),
                   runup=runup(sloping_faces(sc), x, y, dr, level, stretch),
                   paddle_x=state.paddle.x if state.paddle else np.nan,
                   paddle_force=state.paddle.force(P, dr) if state.paddle else np.nan)
+    volume_or_fail(state, water)
 
 
 def _start(scene, path):

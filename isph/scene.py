@@ -234,6 +234,8 @@ class Numerics:
     tolerance: float = _spec("relative residual of the pressure solve", 1e-6, gt=0.0, le=0.01)
     max_iterations: int = _spec("iterations allowed to the pressure solve", 2000, ge=1)
     max_speed: float = _spec("speed that stops the run as unstable (m/s); 0: 10√(g·tank.height)", 0.0, ge=0.0)
+    max_volume_change: float = _spec("change of the water's volume (the water_volume series) since the start that "
+                                     "stops the run as unstable (%); 0: none", 5.0, ge=0.0, le=100.0)
 
     @property
     def h(self):

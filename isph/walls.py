@@ -124,15 +124,16 @@ def move_left_wall(contact, x):
 
 def wall_contact(s):
     """Move each fluid particle closer than dr/4 to a solid, or inside it, to dr/4 outside the
-    nearest face it may leave by, and remove its velocity into that face: the tank's walls
-    first, then the scene's solids."""
+    nearest face it may leave by, and remove its velocity into that face: the tank's walls (the
+    side walls up to their top, tank.height) first, then the scene's solids."""
     P, nf, contact = s.particles, s.n_fluid, s.walls
     gap = GAP * s.scene.numerics.dr
     x, y, u, v = P.x[:nf], P.y[:nf], P.u[:nf], P.v[:nf]
     held = np.zeros(nf, bool)
-    for coordinate, speed, edge, outward in ((x, u, contact.left + gap, 1), (x, u, contact.length - gap, -1),
-                                             (y, v, gap, 1)):
-        j = np.flatnonzero(outward * coordinate < outward * edge)
+    below_top = y < s.scene.tank.height  # the side walls end there: water above them may pass over
+    for coordinate, speed, edge, outward, reach in ((x, u, contact.left + gap, 1, below_top),
+                                                    (x, u, contact.length - gap, -1, below_top), (y, v, gap, 1, True)):
+        j = np.flatnonzero((outward * coordinate < outward * edge) & reach)
         coordinate[j] = edge
         speed[j] = np.maximum(speed[j], 0.0) if outward > 0 else np.minimum(speed[j], 0.0)
         held[j] = True

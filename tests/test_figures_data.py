@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from isph.analysis import (VALIDATION_WINDOW, against_flow, crest_validation, inside_solids, open_result, profile, read_measured_surface, settled_level,
+from isph.analysis import (VALIDATION_WINDOW, against_flow, crest_validation, inside_solids, open_result, over_the_walls, profile, read_measured_surface, settled_level,
                            speed_by_depth, submerged_surface, time_averaged_pressure)
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -242,6 +242,33 @@ def test_dam_break_against_a_block():
             s = summary(name)
             assert (f"{name.split('__')[-1]}: {s['status']}; at most {max(s['inside_solids']['count'])} inside "
                     f"the block") in html
+
+
+def test_the_highest_water_behind_the_stability_tables():
+    """The "over the walls" column and the volume bound of the stability page: each run's
+    water_top sample at a field output is that output's highest fluid particle; a run that spilled
+    over a wall or lost its volume failed saying so, after the water had risen over the walls or
+    past the bound; and the page prints the bound and the largest change of a run that completed."""
+    html = (ROOT / "book" / "_build" / "html" / "stability.html").read_text()
+    changes = {}
+    for path in sorted((RESULTS / "runs").glob("*.nc")):
+        ds, s = open_result(path), summary(path.stem)
+        fluid = ds["kind"].values == 0
+        for t in ds["time"].values:
+            k = np.flatnonzero(np.abs(ds["sample_time"].values - t) < 1e-9)
+            if k.size:
+                assert ds["water_top"].values[k[0]] == ds["y"].sel(time=t).values[fluid].max(), (path.stem, t)
+        failure = s["failure"] or ""
+        if "spilled over the tank's" in failure:
+            assert s["status"] == "failed" and over_the_walls(ds) > 0, path.stem
+        if "max_volume_change" in failure:
+            bound = s["scene"]["numerics"]["max_volume_change"]
+            assert s["water_volume_change_percent"] > bound, path.stem
+        if s["status"] == "complete":
+            changes[path.stem] = s["water_volume_change_percent"]
+            assert s["water_volume_change_percent"] <= s["scene"]["numerics"]["max_volume_change"], path.stem
+    widest = max(changes, key=changes.get)
+    assert f"the largest change of a run that completed: {changes[widest]:.2f} % ({widest})" in html
 
 
 def test_against_an_experiment():

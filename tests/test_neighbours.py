@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from isph.neighbours import Grid, PairBuffers, find_pairs, refresh_pairs
+from isph.neighbours import Grid, NeighbourList, PairBuffers, find_pairs, refresh_pairs
 
 H = 0.013
 
@@ -93,3 +93,20 @@ def test_refresh_measures_the_movement_from_the_search():
     pairs = find_pairs(x, y, H, 0, grid(skin), skin=skin)
     assert refresh_pairs(pairs, x + 0.3 * skin, y, H, 0)
     assert not refresh_pairs(pairs, x + 0.6 * skin, y, H, 0)
+
+
+def test_the_grid_grows_upwards_to_water_thrown_above_it_with_its_cells_numbered_as_before():
+    """A particle above the grid's top (water thrown over the tank's walls): the list's grid gains
+    rows above, and its pairs are a search's over a grid that reached that high from the start,
+    pair for pair and term for term (the cells below are numbered as before)."""
+    x, y = cloud()
+    x[0], y[0], x[1], y[1] = 0.15, 0.6, 0.155, 0.6  # two drops 0.4 m over the grid's top
+    near = NeighbourList(H, 0, grid(), 0.0, x.size)
+    pairs = near.update(x, y)
+    tall = find_pairs(x, y, H, 0, Grid.covering(-0.01, -0.01, 0.31, 0.7, 2 * H))
+    assert near.grid.ny > grid().ny and near.grid.y0 + near.grid.ny * near.grid.side > 0.6
+    assert (near.grid.x0, near.grid.y0, near.grid.side, near.grid.nx) == (grid().x0, grid().y0, grid().side, grid().nx)
+    for name in ("ptr", "nbr", "w", "gx", "gy", "f"):
+        assert np.array_equal(getattr(pairs, name), getattr(tall, name)), name
+    assert set(pairs.nbr[pairs.ptr[0]:pairs.ptr[1]]) == {1}
+    assert grid().reaching(0.2) == grid()  # no room needed: the grid as it was

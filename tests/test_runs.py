@@ -129,6 +129,22 @@ def test_unstable_run_stops_loudly_and_keeps_its_file(tmp_path, scenes):
         assert ds.dimensions["time"].size == 1  # the initial fields were written
 
 
+def test_a_run_whose_water_loses_its_volume_stops_naming_the_bound(tmp_path, scenes):
+    """At C = 1 on the rigid case (dr = 0.02 m, Δt up to 0.02 s) the first steps squeeze the water
+    by some 9 %, measured: the run stops at the first sample past numerics.max_volume_change (5 %),
+    exit 3, one line, the file marked and holding the sample that crossed it."""
+    out = tmp_path / "squeezed.nc"
+    proc = run_cli(scenes / "solitary_rigid.toml", out, "numerics.dr=0.02", "numerics.dt=0", "numerics.dt_max=0.05",
+                   "numerics.courant=1.0")
+    assert proc.returncode == 3
+    assert "the water's volume has changed by" in proc.stderr and "numerics.max_volume_change" in proc.stderr
+    assert proc.stderr.count("\n") == 1
+    ds = open_result(out)
+    assert ds.attrs["status"] == "failed"
+    volume = ds["water_volume"].values
+    assert abs(volume[-1] / volume[0] - 1) > 0.05 and np.all(np.abs(volume[:-1] / volume[0] - 1) <= 0.05)
+
+
 def test_two_runs_give_identical_data(tmp_path, scenes):
     outs = [tmp_path / f"run{k}.nc" for k in (1, 2)]
     for out in outs:

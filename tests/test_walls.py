@@ -67,6 +67,48 @@ def test_the_health_check_names_the_solid_a_particle_entered():
         health_check(state)
 
 
+def test_water_above_the_walls_passes_over_them_and_a_spill_over_a_wall_stops_the_run():
+    """The tank has no lid: a particle above its walls' top (tank.height = 0.3 m) is not held by
+    the side walls and is no failure while it is over the tank; past a wall it has spilled, and
+    the run stops naming the wall; through a wall below its top, it has left the tank."""
+    state = tank_with_a_block()
+    k = place(state, [(0.5999, 0.35), (0.3, 0.9)], [(0.4, 1.0), (0.0, 2.0)])
+    wall_contact(state)
+    P = state.particles
+    assert (P.x[k[0]], P.u[k[0]]) == (0.5999, 0.4) and state.walls.held == 0
+    health_check(state)
+    place(state, [(0.6001, 0.35)], [(0.4, 1.0)])
+    with pytest.raises(Unstable, match=r"particle 0 spilled over the tank's right wall, above its top at "
+                                       r"tank.height = 0.3 m \(position \(0\.6001, 0\.3500\) m\)"):
+        health_check(state)
+    place(state, [(-0.0001, 0.31)], [(-0.4, 1.0)])
+    with pytest.raises(Unstable, match=r"particle 0 spilled over the tank's left wall"):
+        health_check(state)
+    place(state, [(0.6001, 0.2)], [(0.4, 0.0)])
+    with pytest.raises(Unstable, match=r"particle 0 left the tank \(position \(0\.6001, 0\.2000\) m\)"):
+        health_check(state)
+
+
+def test_a_drop_thrown_over_the_walls_falls_back_and_the_run_goes_on():
+    """A surface particle sent up at 2 m/s in a tank whose walls stand 0.05 m over the water rises
+    0.2 m, 0.15 m over their top (v²/2g), out of the neighbour grid the tank's height sized, and
+    falls back into the water: the grid grows to reach it, and nothing stops the run."""
+    scene = parse_scene({"tank": {"length": 0.4, "height": 0.15}, "water": {"level": 0.1},
+                         "numerics": {"dr": DR, "t_end": 1.0}})
+    state, stepper = build(scene)
+    P, nf = state.particles, state.n_fluid
+    top = np.flatnonzero(np.abs(P.x[:nf] - 0.2) < DR)
+    i = top[np.argmax(P.y[top])]
+    P.v[i] = 2.0
+    highest = []
+    for _ in range(450):  # 0.45 s: up in 0.2 s, down to the water in 0.2 s more
+        stepper.step(0.001)
+        highest.append(P.y[i])
+    assert max(highest) > scene.tank.height + 0.1
+    assert state.neighbours.grid.y0 + state.neighbours.grid.ny * state.neighbours.grid.side > max(highest)
+    assert P.y[i] < scene.water.level
+
+
 def tank_with_a_beach_and_a_triangle():
     """The tank of `tank_with_a_block` with a 1:4 beach from x = 0.3 m and a triangle on the bed."""
     state, _ = build(parse_scene({"tank": {"length": 0.6, "height": 0.3}, "water": {"level": 0.1},
