@@ -58,11 +58,6 @@ class Grid:
         rows = int((top - self.y0) / self.side) + 1
         return self if rows <= self.ny else Grid(self.x0, self.y0, self.side, self.nx, rows)
 
-    def contains(self, x, y):
-        """Mask of the particles inside the box the cells cover."""
-        return ((x >= self.x0) & (y >= self.y0) & (x < self.x0 + self.nx * self.side)
-                & (y < self.y0 + self.ny * self.side))
-
 
 @jit
 def _kernel_terms(kernel, h, eta2, dx, dy, r2, k, w, gx, gy, f):
