@@ -6,6 +6,7 @@ import numpy as np
 from isph import paddle, porous, shifting, stepper, walls
 from isph.health import Health, health_check
 from isph.kernels import KERNELS
+from isph.loads import SolidLoads
 from isph.neighbours import Grid, NeighbourList
 from isph.particles import DUMMY, FLUID, build_particles, wall_normals
 from isph.pressure import PressureSolver
@@ -77,7 +78,8 @@ def build(scene):
         if numerics.wall_velocity == "slip" else None,
         porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None,
         shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None,
-        paddle=paddle.Paddle.of(scene, P) if scene.paddle.motion != "none" else None)
+        paddle=paddle.Paddle.of(scene, P) if scene.paddle.motion != "none" else None,
+        loads=SolidLoads.of(scene, P) if scene.solids else None)
     if state.porous and state.porous.pores:  # the walls' rest density for good, the fluid's at t = 0
         state.porous.pores.rest_density(n_rows, P.x, P.y, scene.water.density, state.rest_density)
         P.rho[:] = state.rest_density

@@ -59,6 +59,7 @@ SAMPLE_SERIES = {
     "paddle_x": ("m", "position of the wavemaker's face (NaN without one)"),
     "paddle_force": ("N m-1", "the water's push on the wavemaker, per metre of width (NaN without one)"),
 }
+SOLID_FORCE = ("x", "y")  # components of the solids' forces, sampled as solid_force_x and solid_force_y
 
 
 def _git():
@@ -113,6 +114,7 @@ class Writer:
         ds.createDimension("sample", None)
         ds.createDimension("gauge", len(gauges))
         ds.createDimension("probe", len(scene.output.probes))
+        ds.createDimension("solid", len(scene.solids))
         self._var("trajectory", "i4", ("trajectory",), "1", "particle index", cf_role="trajectory_id")
         ds["trajectory"][:] = np.arange(particles.n)
         self._var("kind", "i1", ("trajectory",), "1", "particle kind",
@@ -137,6 +139,9 @@ class Writer:
             ds[f"probe_{axis}"][:] = np.array([q[column] for q in scene.output.probes], float)
         self._var("probe_pressure", "f8", ("sample", "probe"), "Pa",
                   "pressure at the probe (isph.probes; NaN where it is dry)")
+        for axis in SOLID_FORCE:
+            self._var(f"solid_force_{axis}", "f8", ("sample", "solid"), "N m-1",
+                      f"{axis} of the water's pressure force on scene.solids[k], per metre of width (isph.loads)")
         self._steps, self._samples = [], []
         self.records = {"time": 0, "step": 0, "sample": 0}
 
@@ -177,13 +182,17 @@ class Writer:
     def step(self, **values):
         self._steps.append(values)
 
-    def sample(self, gauge_elevation, probe_pressure, **values):
-        self._samples.append({**values, "gauge_elevation": gauge_elevation, "probe_pressure": probe_pressure})
+    def sample(self, gauge_elevation, probe_pressure, solid_force, **values):
+        """One sample: the series of SAMPLE_SERIES, the gauges' and probes' values and the solids'
+        forces, (number of solids, 2)."""
+        self._samples.append({**values, "gauge_elevation": gauge_elevation, "probe_pressure": probe_pressure,
+                              **{f"solid_force_{axis}": solid_force[:, k] for k, axis in enumerate(SOLID_FORCE)}})
 
     def flush(self):
         """Write the steps and samples held in memory, and sync the file."""
         for held, dim, names in ((self._steps, "step", STEP_SERIES),
-                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure"])):
+                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure",
+                                                             *(f"solid_force_{axis}" for axis in SOLID_FORCE)])):
             if held:
                 k = self.records[dim]
                 for name in names:

@@ -17,6 +17,7 @@ from isph.porous import particle_volume
 from isph.probes import probe_pressure
 from isph.runup import runup, sloping_faces
 from isph.health import Unstable, volume_or_fail
+from isph.loads import solid_forces
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
 
@@ -74,7 +75,7 @@ def _sample(writer, state):
     rows = state.n_rows  # fluid and wall particles
     probes = probe_pressure(sc.output.probes, P.x[:rows], P.y[:rows], P.p[:rows], P.m[:rows] / P.rho[:rows],
                             np.arange(rows) < nf, state.h, state.kernel)
-    writer.sample(gauges, probes, sample_time=state.t, crest_height=height, crest_x=position,
+    writer.sample(gauges, probes, solid_forces(state), sample_time=state.t, crest_height=height, crest_x=position,
                   fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()),
                   water_top=float(y.max()),
                   runup=runup(sloping_faces(sc), x, y, dr, level, stretch),

@@ -244,6 +244,30 @@ def test_dam_break_against_a_block():
                     f"the block") in html
 
 
+def test_the_push_on_the_block_behind_its_figure():
+    """The obstacle section's figure of the water's push on the block: one column of forces, NaN
+    at t = 0 (before a pressure solve), finite after; in the still layer, before the surge can reach
+    the block (the column's front at most 2√(g H) fast, Ritter's dam break, so not before
+    (x0 − x1 of the column)/(2√(g H))), each side's push the other's to within 1 % of it (the
+    collapse reaches the faces at once through the incompressible pressure: 1.4e-4 of it at
+    dr = 0.01 m), and the dry top nothing; the page prints the largest push along the flow and its
+    time."""
+    html = (ROOT / "book" / "_build" / "html" / "stability.html").read_text()
+    ds = open_result(RESULTS / "runs" / "dam_break_obstacle.nc")
+    sc = ds.attrs["scene"]
+    fx, fy, t = ds["solid_force_x"].values, ds["solid_force_y"].values, ds["sample_time"].values
+    assert fx.shape == fy.shape == (t.size, 1) and ds["solid_force_x"].attrs["units"] == "N m-1"
+    assert np.isnan(fx[0, 0]) and np.all(np.isfinite(fx[1:])) and np.all(np.isfinite(fy[1:]))
+    column = sc.water_blocks[0]
+    arrival = (sc.solids[0].x0 - column.x1) / (2 * np.sqrt(sc.water.gravity * column.y1))
+    still = (t > 0) & (t < arrival)
+    assert still.sum() >= 5
+    layer_push = 0.5 * sc.water.density * sc.water.gravity * sc.water.level ** 2  # on each side
+    assert np.all(np.abs(fx[still, 0]) < 0.01 * layer_push) and np.all(np.abs(fy[still, 0]) < 0.01 * layer_push)
+    peak = int(np.nanargmax(fx[:, 0]))
+    assert f"largest push on the block along the flow {fx[peak, 0]:.1f} N/m at t = {t[peak]:.2f} s" in html
+
+
 def test_the_highest_water_behind_the_stability_tables():
     """The "over the walls" column and the volume bound of the stability page: each run's
     water_top sample at a field output is that output's highest fluid particle; a run that spilled
