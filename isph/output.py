@@ -59,7 +59,7 @@ SAMPLE_SERIES = {
     "paddle_x": ("m", "position of the wavemaker's face (NaN without one)"),
     "paddle_force": ("N m-1", "the water's push on the wavemaker, per metre of width (NaN without one)"),
 }
-SOLID_FORCE = ("x", "y")  # components of the solids' forces, sampled as solid_force_x and solid_force_y
+SOLID_FORCE = ("solid_force_x", "solid_force_y")  # the solids' forces (isph.loads), a column per solid
 
 
 def _git():
@@ -139,9 +139,9 @@ class Writer:
             ds[f"probe_{axis}"][:] = np.array([q[column] for q in scene.output.probes], float)
         self._var("probe_pressure", "f8", ("sample", "probe"), "Pa",
                   "pressure at the probe (isph.probes; NaN where it is dry)")
-        for axis in SOLID_FORCE:
-            self._var(f"solid_force_{axis}", "f8", ("sample", "solid"), "N m-1",
-                      f"{axis} of the water's pressure force on scene.solids[k], per metre of width (isph.loads)")
+        for name in SOLID_FORCE:
+            self._var(name, "f8", ("sample", "solid"), "N m-1",
+                      f"{name[-1]} of the water's pressure force on scene.solids[k], per metre of width (isph.loads)")
         self._steps, self._samples = [], []
         self.records = {"time": 0, "step": 0, "sample": 0}
 
@@ -186,13 +186,12 @@ class Writer:
         """One sample: the series of SAMPLE_SERIES, the gauges' and probes' values and the solids'
         forces, (number of solids, 2)."""
         self._samples.append({**values, "gauge_elevation": gauge_elevation, "probe_pressure": probe_pressure,
-                              **{f"solid_force_{axis}": solid_force[:, k] for k, axis in enumerate(SOLID_FORCE)}})
+                              **{name: solid_force[:, k] for k, name in enumerate(SOLID_FORCE)}})
 
     def flush(self):
         """Write the steps and samples held in memory, and sync the file."""
         for held, dim, names in ((self._steps, "step", STEP_SERIES),
-                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure",
-                                                             *(f"solid_force_{axis}" for axis in SOLID_FORCE)])):
+                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure", *SOLID_FORCE])):
             if held:
                 k = self.records[dim]
                 for name in names:
