@@ -1,4 +1,5 @@
-"""The water's force on each of the scene's solids, per metre of width: the pressure on its faces,
+"""The water's force on each of the scene's solids and on the paddle, per metre of width: the
+pressure on their faces,
 F_k = −∮ p n ds, n the unit normal into the water, each stretch of face at the pressure of its
 nearest wall particle carried the dr/2 from the particle to the face by the balance of normal
 momentum at a fixed wall, ∂p/∂n = ρ0 g·n (the water's normal acceleration is zero there):
@@ -19,36 +20,48 @@ SAMPLES_PER_SPACING = 16  # points a spacing along a face, each given to its nea
 
 
 @dataclass
+class FaceLoad:
+    """A body's wetted faces as its wall particles stand for them: the particles nearest the faces,
+    and A_i and B_i of each."""
+
+    index: np.ndarray  # the wall particles
+    area: np.ndarray  # A_i = ∫ n ds, (m, 2) (m per metre of width)
+    lift: np.ndarray  # B_i = ρ0 g (dr/2) ∫ n_y n ds, (m, 2) (N per metre)
+
+    @classmethod
+    def on(cls, faces, body, walls, particles, scene):
+        """The load of ``faces`` (lines on the boundary of the polygon ``body``) shared among the
+        wall particles ``walls`` (indices), each stretch of face given to the nearest."""
+        dr = scene.numerics.dr
+        points, areas = _face_samples(faces, body, dr / SAMPLES_PER_SPACING)
+        owner = cKDTree(np.column_stack([particles.x[walls], particles.y[walls]])).query(points)[1]
+        weight = scene.water.density * scene.water.gravity * 0.5 * dr
+        A, B = np.zeros((walls.size, 2)), np.zeros((walls.size, 2))
+        np.add.at(A, owner, areas)
+        np.add.at(B, owner, weight * areas * (areas[:, 1] / np.hypot(*areas.T))[:, None])
+        mine = np.flatnonzero(np.any(A != 0.0, axis=1))
+        return cls(walls[mine], A[mine], B[mine])
+
+    def force(self, p, surface):
+        """(F_x, F_y) from the pressures ``p`` and the free-surface flags ``surface`` (N per metre)."""
+        i = self.index
+        return -(~surface[i] @ (p[i, None] * self.area - self.lift))
+
+
+@dataclass
 class SolidLoads:
-    index: list  # per solid, the wall particles nearest its wetted faces
-    area: list  # per solid, A_i = ∫ n ds of each of them, (m, 2) (m per metre of width)
-    lift: list  # per solid, B_i = ρ0 g (dr/2) ∫ n_y n ds of each of them, (m, 2) (N per metre)
+    solids: list  # a FaceLoad per solid of the scene, its faces that the open tank's water can reach
 
     @classmethod
     def of(cls, scene, particles):
         walls = np.flatnonzero(particles.kind == WALL)
-        nearest = cKDTree(np.column_stack([particles.x[walls], particles.y[walls]]))
         wetted = open_tank(scene).boundary
-        dr, index, area, lift = scene.numerics.dr, [], [], []
-        weight = scene.water.density * scene.water.gravity * 0.5 * dr
-        for b in scene.solids:
-            points, areas = _face_samples(shapely.intersection(wetted, b.shape.boundary), b.shape,
-                                          dr / SAMPLES_PER_SPACING)
-            owner = nearest.query(points)[1]
-            A, B = np.zeros((walls.size, 2)), np.zeros((walls.size, 2))
-            np.add.at(A, owner, areas)
-            np.add.at(B, owner, weight * areas * (areas[:, 1] / np.hypot(*areas.T))[:, None])
-            mine = np.flatnonzero(np.any(A != 0.0, axis=1))
-            index.append(walls[mine])
-            area.append(A[mine])
-            lift.append(B[mine])
-        return cls(index, area, lift)
+        return cls([FaceLoad.on(shapely.intersection(wetted, b.shape.boundary), b.shape, walls, particles, scene)
+                    for b in scene.solids])
 
     def forces(self, p, surface):
-        """(number of solids, 2): each solid's (F_x, F_y) from the pressures ``p`` and the
-        free-surface flags ``surface`` (N per metre)."""
-        return np.array([-(~surface[i] @ (p[i, None] * a - b))
-                         for i, a, b in zip(self.index, self.area, self.lift)]).reshape(-1, 2)
+        """(number of solids, 2): each solid's (F_x, F_y) (N per metre)."""
+        return np.array([load.force(p, surface) for load in self.solids]).reshape(-1, 2)
 
 
 def solid_forces(s):
@@ -57,6 +70,16 @@ def solid_forces(s):
     if s.loads is None or s.step == 0:
         return np.full((len(s.scene.solids), 2), np.nan)
     return s.loads.forces(s.particles.p, s.surface)
+
+
+def paddle_push(s):
+    """The water's push on the paddle, −F_x of its face (N per metre): on a vertical face B_i = 0,
+    and the part of the carry that the paddle's own acceleration adds, ρ0 a dr/2 along the wetted
+    height, is left out (under 1 N/m for the paddle scene's motions at dr = 0.01 m, a ≤ 0.85 m/s²).
+    NaN without a paddle, and before the first step as `solid_forces`."""
+    if s.paddle is None or s.step == 0:
+        return np.nan
+    return -float(s.paddle.load.force(s.particles.p, s.surface)[0])
 
 
 def _face_samples(faces, solid, step):

@@ -57,7 +57,7 @@ SAMPLE_SERIES = {
     "runup": ("m", "run-up: the highest wet point of the sloping faces above the still-water level "
                      "(isph.runup; NaN without one)"),
     "paddle_x": ("m", "position of the wavemaker's face (NaN without one)"),
-    "paddle_force": ("N m-1", "the water's push on the wavemaker, per metre of width (NaN without one)"),
+    "paddle_force": ("N m-1", "the water's push on the wavemaker, per metre of width (isph.loads; NaN without one, and at t = 0, before the first pressure solve)"),
 }
 SOLID_FORCE = ("solid_force_x", "solid_force_y")  # the solids' forces (isph.loads), a column per solid
 

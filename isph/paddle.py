@@ -15,9 +15,11 @@ Or X(t) is read from a table (t, x) and interpolated linearly.
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 
 from isph.euler_wave import euler_celerity, euler_solitary_wave
-from isph.particles import FLUID, WALL
+from isph.loads import FaceLoad
+from isph.particles import FLUID, WALL, open_tank
 from isph.scene import read_table
 from isph.theory import solitary_celerity
 from isph.walls import move_left_wall
@@ -97,30 +99,30 @@ def paddle_stroke(scene):
 
 @dataclass
 class Paddle:
-    """The paddle's particles (indices), their x at X = 0, its motion table, and where it is."""
+    """The paddle's particles (indices), their x at X = 0, its motion table, where it is, and its
+    face's load (`isph.loads`; the face and its wall row move together, so A_i is fixed)."""
 
     index: np.ndarray
     x_rest: np.ndarray
     times: np.ndarray
     positions: np.ndarray
+    load: FaceLoad
     x: float = 0.0  # X(t) now
 
     @classmethod
     def of(cls, scene, particles):
-        """The wall and dummy particles left of the tank (x < 0) and above the bed (y > 0)."""
-        P = particles
+        """The wall and dummy particles left of the tank (x < 0) and above the bed (y > 0); its face
+        the tank's left wall, x = 0, where the water can reach it."""
+        P, top = particles, scene.tank.height
         index = np.flatnonzero((P.kind != FLUID) & (P.x < 0.0) & (P.y > 0.0))
+        face = shapely.intersection(open_tank(scene).boundary, shapely.LineString([(0.0, 0.0), (0.0, top)]))
+        load = FaceLoad.on(face, shapely.box(-1.0, 0.0, 0.0, top), index[P.kind[index] == WALL], P, scene)
         t, x = paddle_motion(scene)
-        return cls(index=index, x_rest=P.x[index].copy(), times=t, positions=x)
+        return cls(index=index, x_rest=P.x[index].copy(), times=t, positions=x, load=load)
 
     def position(self, t):
         """X(t): the table's, held at its ends."""
         return float(np.interp(t, self.times, self.positions))
-
-    def force(self, particles, dr):
-        """The water's push on the paddle, Σ p dr over its wall row (N per metre of width)."""
-        i = self.index[particles.kind[self.index] == WALL]
-        return float(np.sum(particles.p[i]) * dr)
 
 
 def move_paddle(s):

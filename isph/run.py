@@ -17,7 +17,7 @@ from isph.porous import particle_volume
 from isph.probes import probe_pressure
 from isph.runup import runup, sloping_faces
 from isph.health import Unstable, volume_or_fail
-from isph.loads import solid_forces
+from isph.loads import paddle_push, solid_forces
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
 
@@ -80,7 +80,7 @@ def _sample(writer, state):
                   water_top=float(y.max()),
                   runup=runup(sloping_faces(sc), x, y, dr, level, stretch),
                   paddle_x=state.paddle.x if state.paddle else np.nan,
-                  paddle_force=state.paddle.force(P, dr) if state.paddle else np.nan)
+                  paddle_force=paddle_push(state))
     volume_or_fail(state, water)
 
 

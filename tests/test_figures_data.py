@@ -12,6 +12,7 @@ import pytest
 
 from isph.analysis import (VALIDATION_WINDOW, against_flow, crest_validation, inside_solids, open_result, over_the_walls, profile, read_measured_surface, settled_level,
                            speed_by_depth, submerged_surface, time_averaged_pressure)
+from test_paddle import AT_REST as PADDLE_AT_REST, START as PADDLE_START
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "results"
@@ -489,7 +490,12 @@ def test_paddle_page(name):
     sc = ds.attrs["scene"]
     x = ds["paddle_x"].values
     assert np.all(np.diff(x) >= 0) and x[-1] == pytest.approx(paddle_stroke(sc), rel=2e-3)
-    assert np.all(np.isfinite(ds["paddle_force"].values))
+    push, t = ds["paddle_force"].values, ds["sample_time"].values
+    assert np.isnan(push[0]) and np.all(np.isfinite(push[1:]))
+    rest = (t >= PADDLE_START) & (x < PADDLE_AT_REST * paddle_stroke(sc))  # the page's push while the paddle has
+    # barely moved: the still water's, within the bed-pressure bar (tests/test_paddle.py)
+    assert rest.sum() >= 3
+    assert np.all(np.abs(push[rest] / (0.5 * sc.water.density * sc.water.gravity * sc.water.level ** 2) - 1.0) < 0.02)
     v = summary(name)["paddle"]
     _, crest, crest_x = travelling_crest(ds, sc.paddle.height)  # the page's crest against position, to within
     # a sample of the last gauge: one sample's travel, plus the spacing by which the fitted crest of a

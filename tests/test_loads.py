@@ -30,7 +30,7 @@ def test_the_faces_the_wall_particles_stand_for_are_the_wetted_faces_whole(solid
     loads = SolidLoads.of(sc, state.particles)
     wetted = {id(STEP): [-0.1, 0.3], id(BLOCK): [0.0, 0.1], id(PIER): [0.3, 0.1], id(BEACH): [-0.15, 0.7]}
     for k, solid in enumerate(solids):
-        assert np.allclose(loads.area[k].sum(axis=0), wetted[id(solid)], atol=1e-12)
+        assert np.allclose(loads.solids[k].area.sum(axis=0), wetted[id(solid)], atol=1e-12)
 
 
 def test_still_water_pushes_each_solid_with_its_hydrostatic_force(tmp_path):

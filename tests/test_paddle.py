@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from isph.build import build
+from isph.loads import paddle_push
 from isph.euler_wave import euler_celerity, euler_elevation
 from isph.paddle import euler_motion, euler_stroke, goring_motion, goring_stroke
 from isph.run import speed_max, time_step
@@ -57,6 +58,30 @@ def test_paddle_particles_follow_the_motion_and_hold_the_water_back():
     previous = paddle.position(state.t - scene.numerics.dt)
     assert np.allclose(P.u[paddle.index], (X - previous) / scene.numerics.dt)
     assert np.all(P.x[:state.n_fluid] > X)
+
+
+AT_REST = 1e-3  # of the stroke: the paddle has barely moved (t ≤ 0.16 s); the push its speed makes,
+# ρ0 c dX/dt d, is under 0.6 N/m, 0.3 % of the still water's
+START = 0.02  # s: the start's pressure transient (the first solve gives the top rows a fraction of
+# their weight, as in the still tank: README, Known limits) is over by then
+
+
+def test_the_water_pushes_the_paddle_at_rest_with_its_weight():
+    """While the paddle has barely moved the water pushes it with ρ0 g d²/2, within 2 % (the still
+    tank's bed-pressure bar, issue 15) once the start's transient is over; its waterline particle,
+    free surface, counts as dry (ρ0 g dr²/2, 1 % of the push at dr = 0.02 m). With the dry wall
+    particles above the water at the surface's pressure, as the push read before isph.loads, it
+    was 12 % over. NaN before the first step, whose solve gives the wall particles a pressure."""
+    scene = load_scene(SCENE, ["numerics.dr=0.02"])
+    state, stepper = build(scene)
+    assert np.isnan(paddle_push(state))
+    stroke, still = euler_stroke(H, D), 0.5 * scene.water.density * scene.water.gravity * D ** 2
+    pushes = []
+    while state.paddle.x < AT_REST * stroke:
+        stepper.step(scene.numerics.dt)
+        if state.t >= START:
+            pushes.append(paddle_push(state))
+    assert len(pushes) > 100 and np.all(np.abs(np.array(pushes) / still - 1.0) < 0.02)
 
 
 @pytest.mark.parametrize("overrides, key", [
