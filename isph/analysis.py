@@ -163,6 +163,13 @@ def over_the_walls(ds):
     return max(float(np.nanmax(ds["water_top"].values)) - ds.attrs["scene"].tank.height, 0.0)
 
 
+def crossed_volume(ds):
+    """(sample, section): the water's volume that has crossed each of ``output.sections`` since
+    t = 0 from the left, net, the rise of the volume beyond it (m² per metre of width)."""
+    beyond = ds["volume_beyond"].values
+    return beyond - beyond[:1]
+
+
 def settled_level(ds, last=0.5):
     """Mean surface height above the tank's bottom at the gauges over the run's last ``last`` s."""
     late = ds["sample_time"].values >= ds.attrs["scene"].numerics.t_end - last

@@ -114,6 +114,7 @@ class Writer:
         ds.createDimension("sample", None)
         ds.createDimension("gauge", len(gauges))
         ds.createDimension("probe", len(scene.output.probes))
+        ds.createDimension("section", len(scene.output.sections))
         ds.createDimension("solid", len(scene.solids))
         self._var("trajectory", "i4", ("trajectory",), "1", "particle index", cf_role="trajectory_id")
         ds["trajectory"][:] = np.arange(particles.n)
@@ -139,6 +140,11 @@ class Writer:
             ds[f"probe_{axis}"][:] = np.array([q[column] for q in scene.output.probes], float)
         self._var("probe_pressure", "f8", ("sample", "probe"), "Pa",
                   "pressure at the probe (isph.probes; NaN where it is dry)")
+        self._var("section_x", "f8", ("section",), "m", "position of the volume section")
+        ds["section_x"][:] = np.asarray(scene.output.sections, float)
+        self._var("volume_beyond", "f8", ("sample", "section"), "m2",
+                  "water volume beyond the section, at x > section_x, as water_volume counts it (per metre "
+                  "of width); its rise since t = 0 is the volume that has crossed the section")
         for name in SOLID_FORCE:
             self._var(name, "f8", ("sample", "solid"), "N m-1",
                       f"{name[-1]} of the water's pressure force on scene.solids[k], per metre of width (isph.loads)")
@@ -182,16 +188,17 @@ class Writer:
     def step(self, **values):
         self._steps.append(values)
 
-    def sample(self, gauge_elevation, probe_pressure, solid_force, **values):
-        """One sample: the series of SAMPLE_SERIES, the gauges' and probes' values and the solids'
-        forces, (number of solids, 2)."""
+    def sample(self, gauge_elevation, probe_pressure, volume_beyond, solid_force, **values):
+        """One sample: the series of SAMPLE_SERIES, the gauges', probes' and sections' values and
+        the solids' forces, (number of solids, 2)."""
         self._samples.append({**values, "gauge_elevation": gauge_elevation, "probe_pressure": probe_pressure,
+                              "volume_beyond": volume_beyond,
                               **{name: solid_force[:, k] for k, name in enumerate(SOLID_FORCE)}})
 
     def flush(self):
         """Write the steps and samples held in memory, and sync the file."""
         for held, dim, names in ((self._steps, "step", STEP_SERIES),
-                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure", *SOLID_FORCE])):
+                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure", "volume_beyond", *SOLID_FORCE])):
             if held:
                 k = self.records[dim]
                 for name in names:

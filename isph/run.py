@@ -71,11 +71,13 @@ def _sample(writer, state):
     gauges = surface_height(x, y, sc.output.gauges, dr, state.h, state.kernel, volume) - level
     fluid = float(np.sum(P.m[:nf] / P.rho[:nf]))
     rest = state.rest_density[:nf]  # the water's volume m/ρ0 of a particle is n̄ of its m/ρ (isph.porous)
-    water = float(np.sum(P.m[:nf] * (rest / sc.water.density) / np.where(state.surface[:nf], rest, P.rho[:nf])))
+    particle_water = P.m[:nf] * (rest / sc.water.density) / np.where(state.surface[:nf], rest, P.rho[:nf])
+    water = float(np.sum(particle_water))
+    beyond = np.array([np.sum(particle_water[x > section]) for section in sc.output.sections])
     rows = state.n_rows  # fluid and wall particles
     probes = probe_pressure(sc.output.probes, P.x[:rows], P.y[:rows], P.p[:rows], P.m[:rows] / P.rho[:rows],
                             np.arange(rows) < nf, state.h, state.kernel)
-    writer.sample(gauges, probes, solid_forces(state), sample_time=state.t, crest_height=height, crest_x=position,
+    writer.sample(gauges, probes, beyond, solid_forces(state), sample_time=state.t, crest_height=height, crest_x=position,
                   fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()),
                   water_top=float(y.max()),
                   runup=runup(sloping_faces(sc), x, y, dr, level, stretch),

@@ -248,6 +248,9 @@ class Output:
     times: list = _spec("times at which particle fields are written (s)", [])
     gauges: list = _spec("x of the wave gauges (m)", [])
     probes: list = _spec("points [x, y] of the pressure probes (m; isph.probes)", [], points=True)
+    sections: list = _spec("x of the volume sections: the water's volume beyond each is sampled, and its "
+                           "rise since t = 0 is the volume that has crossed it, the overtopping over a "
+                           "structure whose lee face it stands at (m)", [])
     crest: bool = _spec("track the crest height and position", True)
     interval: float = _spec("time between samples of the crest, gauges and volume (s)", 0.01,
                             gt=0.0, le=10.0)
@@ -445,9 +448,10 @@ def check_scene(s):
                              f"{s.numerics.t_end}")
     if s.output.times != sorted(s.output.times):
         raise SceneError("output.times: must be increasing")
-    for x in s.output.gauges:
-        if not 0 < x < L:
-            raise SceneError(f"output.gauges: {x} is out of range: allowed 0 < x < tank.length = {L}")
+    for key in ("gauges", "sections"):
+        for x in getattr(s.output, key):
+            if not 0 < x < L:
+                raise SceneError(f"output.{key}: {x} is out of range: allowed 0 < x < tank.length = {L}")
     for x, y in s.output.probes:
         if not (0 <= x <= L and 0 <= y <= H):
             raise SceneError(f"output.probes: [{x}, {y}] is out of range: allowed 0 <= x <= tank.length = {L}, "

@@ -269,6 +269,28 @@ def test_the_push_on_the_block_behind_its_figure():
     assert f"largest push on the block along the flow {fx[peak, 0]:.1f} N/m at t = {t[peak]:.2f} s" in html
 
 
+def test_the_water_over_the_block_behind_its_figure():
+    """The obstacle section's figure of the water gone over the block: the scene's section at the
+    block's lee face; the volume beyond it still, within 0.1 % of the column's volume (a tenth of
+    the 1 % volume bar, issue 15; measured 0.014 % at dr = 0.01 m), before the surge can reach the
+    block (Ritter's front, as the push's test); never more than the water that stood in front of
+    it, to the 1 % bar; the page prints the last sample's."""
+    from isph.analysis import crossed_volume
+
+    html = (ROOT / "book" / "_build" / "html" / "stability.html").read_text()
+    ds = open_result(RESULTS / "runs" / "dam_break_obstacle.nc")
+    sc = ds.attrs["scene"]
+    assert ds["section_x"].values.tolist() == [sc.solids[0].x1]
+    over, t, beyond = crossed_volume(ds)[:, 0], ds["sample_time"].values, ds["volume_beyond"].values[:, 0]
+    column = sc.water_blocks[0]
+    column_volume = (column.x1 - column.x0) * (column.y1 - column.y0)
+    arrival = (sc.solids[0].x0 - column.x1) / (2 * np.sqrt(sc.water.gravity * column.y1))
+    assert over[0] == 0.0 and np.all(np.abs(over[t < arrival]) <= 1e-3 * column_volume)
+    in_front = ds["water_volume"].values[0] - beyond[0]
+    assert np.all(over <= 1.01 * in_front)
+    assert f"water over the block by t = {t[-1]:g} s: {over[-1]:.4f} m² per metre of width" in html
+
+
 def test_the_highest_water_behind_the_stability_tables():
     """The "over the walls" column and the volume bound of the stability page: each run's
     water_top sample at a field output is that output's highest fluid particle; a run that spilled

@@ -62,6 +62,18 @@ def test_hydrostatic_bed_pressure_within_2_percent(still):
     assert bed_pressure(still, 1.0) == pytest.approx(expected, rel=0.02)
 
 
+def test_nothing_crosses_the_sections_of_still_water(still):
+    """The water beyond each of the still tank's sections holds d (L − x) at every sample, to
+    within 0.1 % of the tank's water d L, a tenth of the 1 % volume bar (issue 15): the sections
+    cut water_volume's sum at x, which moves by 0.024 % over the run and they by 0.018 % (dr =
+    0.01 m, measured)."""
+    sc = still.attrs["scene"]
+    beyond = still["volume_beyond"].values
+    assert np.array_equal(still["section_x"].values, sc.output.sections) and beyond.shape == (still.sizes["sample"], 3)
+    d, L = sc.water.level, sc.tank.length
+    assert np.all(np.abs(beyond - d * (L - np.array(sc.output.sections))) <= 1e-3 * d * L)
+
+
 def test_pressure_probes_read_the_hydrostatic_pressure(still):
     """The still tank's probes (on the bed, in the water, on the left wall's face) read
     ρ g (d − y) within the bed pressure's 2 % bar over the last half second; the probe in the air
