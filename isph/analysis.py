@@ -9,7 +9,7 @@ import xarray as xr
 
 from isph.kernels import KERNELS, kernel_value
 from isph.particles import cell_stretch
-from isph.porous import block_permeability, particle_volume
+from isph.porous import block_permeability, particle_volume, pore_height
 from isph.scene import Scene, read_table
 from isph.runup import has_sloping_face, sloping_faces
 from isph.surface import fit_crest_near, surface_height
@@ -168,6 +168,22 @@ def crossed_volume(ds):
     t = 0 from the left, net, the rise of the volume beyond it (m² per metre of width)."""
     beyond = ds["volume_beyond"].values
     return beyond - beyond[:1]
+
+
+def water_beyond(scene, x, y, section, points=2001):
+    """The water under a surface y(x) (above the tank's bottom, interpolated and held at its ends)
+    beyond ``section``, counted as `volume_beyond` counts it: in a block whose pores hold the water
+    n (q(y) − y0) over its base (`isph.porous.pore_height`) and all of it over its top, y elsewhere (m² per metre of width;
+    the trapezoid rule on ``points`` stations to the tank's end). The solids are left out."""
+    stations = np.linspace(section, scene.tank.length, points)
+    held = np.interp(stations, x, y)
+    for b in scene.porous:
+        if b.holds_water:
+            inside = (stations > b.x0) & (stations < b.x1) & (held > b.y0)
+            level = held[inside]
+            held[inside] = (b.y0 + b.porosity * (pore_height(b, np.minimum(level, b.y1)) - b.y0)
+                            + np.maximum(level - b.y1, 0.0))
+    return float(np.trapezoid(held, stations))
 
 
 def settled_level(ds, last=0.5):

@@ -343,6 +343,30 @@ def test_against_an_experiment():
             assert sorted(float(t) for t in run["measured_surface"]) == sorted(reached)
 
 
+def test_the_water_through_the_dam_behind_its_figure():
+    """The experiment page's water through the dam: the case's sections at the dam's two faces;
+    what has gone into the dam less what has come through it, the water the pores gained, never
+    below the still water they held at t = 0 less the 1 % volume bar's share of the tank's water
+    (issue 16); the page prints the model's and the measurement's water through the dam at the
+    last measured time, recomputed here from the run and the CSV (`analysis.water_beyond`)."""
+    from isph.analysis import crossed_volume, water_beyond
+
+    html = (ROOT / "book" / "_build" / "html" / "experiment.html").read_text()
+    measured = read_measured_surface(ROOT / "data" / "reference" / "liu1999_free_surface.csv")
+    ds = open_result(RESULTS / "runs" / "porous_dam_break.nc")
+    sc, dam = ds.attrs["scene"], ds.attrs["scene"].porous[0]
+    assert ds["section_x"].values.tolist() == [dam.x0, dam.x1]
+    crossed, t = crossed_volume(ds), ds["sample_time"].values
+    still = [water_beyond(sc, [0.0, sc.tank.length], [sc.water.level] * 2, x) for x in sc.output.sections]
+    pores_at_start, water = still[0] - still[1], ds["water_volume"].values[0]
+    assert np.all(crossed[:, 0] - crossed[:, 1] >= -pores_at_start - 0.01 * water)
+    last = max(tm for tm in measured if tm <= t[-1] + 1e-9)
+    model = crossed[np.argmin(np.abs(t - last)), 1]
+    lab = water_beyond(sc, *measured[last], dam.x1) - still[1]
+    assert (f"water through the dam by t = {last:.2f} s: {model:.4f} m² per metre of width in the model, "
+            f"{lab:.4f} in the measurement") in html
+
+
 def test_water_into_a_dry_porous_box():
     """The experiment page's filling figure: the gauges over the box end within half a row of the
     pores' particles of V/(n L), the level the pores holding the water give."""

@@ -4,11 +4,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from isph.analysis import open_result, settled_level
+from isph.analysis import open_result, settled_level, water_beyond
 from isph.kernels import KERNELS
 from isph.particles import FLUID, build_particles, cell_stretch
 from isph.porous import (PoreWater, bed_porosity, block_permeability, drag_factor, explicit_limit,
                          friction_coefficients, height_in_pores, pore_height)
+from isph.run import simulate
 from isph.scene import load_scene
 from isph.theory import forchheimer, hydraulic_conductivity, permeability
 from test_runs import finished_run, run_cli
@@ -67,6 +68,20 @@ def test_pores_packed_looser_on_the_bed_hold_the_water_their_porosity_gives(scen
     assert np.sum(water) == pytest.approx((dam.x1 - dam.x0) * depth, rel=1e-9)
     rows = np.unique(np.round(P.y[fluid][inside], 9))
     assert np.all(np.diff(rows)[:-1] < np.diff(rows)[1:] + 1e-12)  # wider apart up to the bulk
+
+
+def test_the_water_beyond_the_dams_faces_is_the_sampled_volume(scenes, tmp_path):
+    """`analysis.water_beyond` under the still level, beyond each of the dam's faces (the scene's
+    sections; the bed's profile in the pores), is the run's `volume_beyond` at t = 0 within 1e-4:
+    the lattice's mass is 5.3e-5 over ρ0 dr² (`isph.particles.lattice_mass`), and the trapezoid's
+    stations straddle the jump at the far face (measured: 2.8e-5 and 4.2e-5)."""
+    sc = load_scene(scenes / "porous_dam_break.toml", ["numerics.t_end=0.002", "output.times=[0.002]"])
+    simulate(sc, tmp_path / "d.nc")
+    ds = open_result(tmp_path / "d.nc")
+    assert ds["section_x"].values.tolist() == [sc.porous[0].x0, sc.porous[0].x1]
+    for k, section in enumerate(sc.output.sections):
+        still = water_beyond(sc, [0.0, sc.tank.length], [sc.water.level] * 2, section)
+        assert ds["volume_beyond"].values[0, k] == pytest.approx(still, rel=1e-4)
 
 
 def test_the_bed_porosity_profile_and_its_water_height(scenes):
