@@ -453,7 +453,29 @@ def describe(path):
             w = porous_validation(ds)
             lines.append(f"  against (27): wave-height error {w['height_mre_percent']:.2f} % over "
                          f"x = {w['x_range'][0]:.2f}-{w['x_range'][1]:.2f} m of crest travel")
-    return "\n".join(lines)
+    return "\n".join(lines + _loads_and_sections(ds))
+
+
+def _loads_and_sections(ds):
+    """`describe`'s lines on the solids' and the paddle's largest pushes and the water past each
+    section by the run's end (those the file has)."""
+    t, lines = ds["sample_time"].values, []
+
+    def largest(series):
+        if np.all(np.isnan(series)):
+            return "none sampled"
+        i = int(np.nanargmax(np.abs(series)))
+        return f"{series[i]:.1f} N/m at t = {t[i]:.2f} s"
+
+    for k in range(ds.sizes.get("solid", 0)):
+        lines.append(f"  solid {k}: largest F_x {largest(ds['solid_force_x'].values[:, k])}, "
+                     f"largest F_y {largest(ds['solid_force_y'].values[:, k])}")
+    if "paddle_force" in ds and not np.all(np.isnan(ds["paddle_x"].values)):
+        lines.append(f"  paddle: largest push {largest(ds['paddle_force'].values)}")
+    if "section_x" in ds:
+        for x, crossed in zip(ds["section_x"].values, crossed_volume(ds).T):
+            lines.append(f"  past x = {x:g} m by t = {t[-1]:.2f} s: {crossed[-1]:.5f} m² per metre of width")
+    return lines
 
 
 def porous_validation(ds, rigid=None):

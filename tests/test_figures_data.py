@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from isph.analysis import (VALIDATION_WINDOW, against_flow, crest_validation, inside_solids, open_result, over_the_walls, profile, read_measured_surface, settled_level,
+from isph.analysis import (VALIDATION_WINDOW, against_flow, crest_validation, describe, inside_solids, open_result, over_the_walls, profile, read_measured_surface, settled_level,
                            speed_by_depth, submerged_surface, time_averaged_pressure)
 from test_paddle import AT_REST as PADDLE_AT_REST, START as PADDLE_START
 
@@ -145,8 +145,6 @@ def test_every_simulated_run_has_its_rule_time():
 
 def test_info_reports_the_porous_error_of_the_summary():
     """`isph info` on the porous case gives the same error against (27) as the porous page."""
-    from isph.analysis import describe
-
     text = describe(RESULTS / "runs" / "solitary_porous.nc")
     assert f"against (27): wave-height error {summary('solitary_porous')['porous']['height_mre_percent']:.2f} %" in text
 
@@ -542,6 +540,8 @@ def test_paddle_page(name):
     # barely moved: the still water's, within the bed-pressure bar (tests/test_paddle.py)
     assert rest.sum() >= 3
     assert np.all(np.abs(push[rest] / (0.5 * sc.water.density * sc.water.gravity * sc.water.level ** 2) - 1.0) < 0.02)
+    k = int(np.nanargmax(push))  # the push is never negative, so `isph info`'s largest is the page's peak
+    assert f"paddle: largest push {push[k]:.1f} N/m at t = {t[k]:.2f} s" in describe(RESULTS / "runs" / f"{name}.nc")
     v = summary(name)["paddle"]
     _, crest, crest_x = travelling_crest(ds, sc.paddle.height)  # the page's crest against position, to within
     # a sample of the last gauge: one sample's travel, plus the spacing by which the fitted crest of a

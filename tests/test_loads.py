@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from isph.analysis import open_result
+from isph.analysis import describe, open_result
 from isph.build import build
 from isph.loads import SolidLoads
 from isph.run import simulate
@@ -53,6 +53,8 @@ def test_still_water_pushes_each_solid_with_its_hydrostatic_force(tmp_path):
     tolerance = 0.01 * RHO * G * D ** 2
     assert np.all(np.abs(fx[late] - expected_x) < tolerance)
     assert np.all(np.abs(fy[late] - expected_y) < tolerance)
+    t, k = ds["sample_time"].values, int(np.nanargmax(np.abs(fx[:, 2])))  # `isph info` says the pier's largest
+    assert f"solid 2: largest F_x {fx[k, 2]:.1f} N/m at t = {t[k]:.2f} s" in describe(tmp_path / "s.nc")
 
 
 def test_a_scene_without_solids_samples_no_forces(tmp_path):

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import xarray
 
-from isph.analysis import bed_pressure, open_result, rigid_validation
+from isph.analysis import bed_pressure, describe, open_result, rigid_validation
 from isph.theory import solitary_celerity
 
 
@@ -72,6 +72,7 @@ def test_nothing_crosses_the_sections_of_still_water(still):
     assert np.array_equal(still["section_x"].values, sc.output.sections) and beyond.shape == (still.sizes["sample"], 3)
     d, L = sc.water.level, sc.tank.length
     assert np.all(np.abs(beyond - d * (L - np.array(sc.output.sections))) <= 1e-3 * d * L)
+    assert f"past x = 0.5 m by t = {sc.numerics.t_end:.2f} s: {beyond[-1, 1] - beyond[0, 1]:.5f} m²" in describe(still.encoding["source"])
 
 
 def test_pressure_probes_read_the_hydrostatic_pressure(still):
