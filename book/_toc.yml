@@ -5,6 +5,7 @@ chapters:
   - file: validation
   - file: paddle
   - file: runup
+  - file: loads
   - file: porous
   - file: experiment
   - file: flow

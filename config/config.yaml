@@ -5,6 +5,7 @@ cases:                       # run name: scene file
   solitary_rigid: data/scenes/solitary_rigid.toml
   solitary_porous: data/scenes/solitary_porous.toml
   solitary_exact: data/scenes/solitary_exact.toml   # the convergence case: the third-order wave
+  solitary_wall: data/scenes/solitary_wall.toml     # the rigid case's wave against the right wall: its push (the loads page)
   still_tank: data/scenes/still_tank.toml
   darcy_column: data/scenes/darcy_column.toml
   dam_break_porous: data/scenes/dam_break_porous.toml

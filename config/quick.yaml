@@ -7,6 +7,7 @@ cases:
     scene: data/scenes/solitary_porous.toml
     alone: ["numerics.dr=0.01"]
   solitary_exact: data/scenes/solitary_exact.toml
+  solitary_wall: data/scenes/solitary_wall.toml
   still_tank: data/scenes/still_tank.toml
   dam_break_porous: data/scenes/dam_break_porous.toml  # 6 s at dr = 0.02 m, for the flow page
   dam_break_obstacle:        # its 0.04 m of water needs dr <= 0.01 m (four particles across)

@@ -14,7 +14,7 @@ from isph.scene import Scene, read_table
 from isph.runup import has_sloping_face, sloping_faces
 from isph.surface import fit_crest_near, surface_height
 from isph.theory import (SOLITARY_THEORIES, hydraulic_conductivity, mean_relative_error, porous_wave_height,
-                         solitary_celerity, synolakis_runup)
+                         solitary_celerity, su_mirie_runup, synolakis_runup)
 
 VALIDATION_WINDOW = (0.1, 1.2)  # s: the paper's Figs 4-6 span
 PROFILE_EXTENT = 0.05  # profiles are compared where (25) exceeds this fraction of a
@@ -334,6 +334,40 @@ def runup_validation(ds):
             "window": RUNUP_WINDOW}
 
 
+REFLECTING = 0.1  # of the Euler push's rise over the still water's: the samples of the reflection
+
+
+def wall_validation(ds, flow):
+    """A wave against the right wall (`data/scenes/solitary_wall.toml`): the push on it and the
+    run-up there against the same start under the Euler equations (``flow``, an `isph
+    potential-flow` file: its `wall_push` and `wall_elevation`) and Su & Mirie's run-up
+    (`isph.theory.su_mirie_runup`). The largest push of each and when; the RMS difference of the
+    pushes over the reflection, where the Euler push has risen over the still water's by more than
+    REFLECTING of its rise, their median and largest difference there and when; the run-up R, the
+    highest particle's top (its centre plus dr/2) above d."""
+    sc = ds.attrs["scene"]
+    d = sc.water.level
+    t, push = ds["sample_time"].values, ds["wall_push"].values[:, 1]
+    ft, euler = flow["sample_time"].values, flow["wall_push"].values[:, 1]
+    still = 0.5 * sc.water.density * sc.water.gravity * d**2
+    k, j = int(np.nanargmax(push)), int(np.argmax(euler))
+    both = (ft >= t[1] - 1e-9) & (ft <= t[-1] + 1e-9)  # t = 0 has no push yet
+    reflecting = both & (euler - still > REFLECTING * (euler[j] - still))
+    difference = np.interp(ft[reflecting], t[1:], push[1:]) - euler[reflecting]
+    runup = float(np.nanmax(ds["water_top"].values)) + 0.5 * sc.numerics.dr - d
+    euler_runup = float(np.max(flow["wall_elevation"].values[:, 1]))
+    return {"still_push": still, "push_peak": float(push[k]), "push_peak_time": float(t[k]),
+            "euler_push_peak": float(euler[j]), "euler_push_peak_time": float(ft[j]),
+            "push_peak_error_percent": float(100 * (push[k] / euler[j] - 1)),
+            "push_rms": float(np.sqrt(np.mean(difference**2))),
+            "push_rms_percent_of_rise": float(100 * np.sqrt(np.mean(difference**2)) / (euler[j] - still)),
+            "push_median_difference": float(np.median(np.abs(difference))),
+            "push_largest_difference": float(difference[np.argmax(np.abs(difference))]),
+            "push_largest_difference_time": float(ft[reflecting][np.argmax(np.abs(difference))]),
+            "runup": runup, "euler_runup": euler_runup, "su_mirie_runup": float(su_mirie_runup(sc.initial.amplitude, d)),
+            "runup_error_percent": float(100 * (runup / euler_runup - 1))}
+
+
 def crest_history(ds, window=VALIDATION_WINDOW):
     """Sample times, crest heights and positions inside ``window``."""
     t = ds["sample_time"].values
@@ -457,8 +491,8 @@ def describe(path):
 
 
 def _loads_and_sections(ds):
-    """`describe`'s lines on the solids' and the paddle's largest pushes and the water past each
-    section by the run's end (those the file has)."""
+    """`describe`'s lines on the solids' and the tank's walls' largest pushes and the water past
+    each section by the run's end (those the file has)."""
     t, lines = ds["sample_time"].values, []
 
     def largest(series):
@@ -470,8 +504,10 @@ def _loads_and_sections(ds):
     for k in range(ds.sizes.get("solid", 0)):
         lines.append(f"  solid {k}: largest F_x {largest(ds['solid_force_x'].values[:, k])}, "
                      f"largest F_y {largest(ds['solid_force_y'].values[:, k])}")
-    if "paddle_force" in ds and not np.all(np.isnan(ds["paddle_x"].values)):
-        lines.append(f"  paddle: largest push {largest(ds['paddle_force'].values)}")
+    if "wall_push" in ds:
+        left = "left wall (the paddle)" if np.any(np.isfinite(ds["paddle_x"].values)) else "left wall"
+        lines.append(f"  {left}: largest push {largest(ds['wall_push'].values[:, 0])}; "
+                     f"right wall: {largest(ds['wall_push'].values[:, 1])}")
     if "section_x" in ds:
         for x, crossed in zip(ds["section_x"].values, crossed_volume(ds).T):
             lines.append(f"  past x = {x:g} m by t = {t[-1]:.2f} s: {crossed[-1]:.5f} m² per metre of width")

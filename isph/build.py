@@ -6,7 +6,7 @@ import numpy as np
 from isph import paddle, porous, shifting, stepper, walls
 from isph.health import Health, health_check
 from isph.kernels import KERNELS
-from isph.loads import SolidLoads
+from isph.loads import Loads
 from isph.neighbours import Grid, NeighbourList
 from isph.particles import DUMMY, FLUID, build_particles, wall_normals
 from isph.pressure import PressureSolver
@@ -79,7 +79,7 @@ def build(scene):
         porous=porous.PorousBed.of(scene, h, kernel) if scene.porous else None,
         shifting=shifting.Shifting.of(n_fluid) if numerics.shifting else None,
         paddle=paddle.Paddle.of(scene, P) if scene.paddle.motion != "none" else None,
-        loads=SolidLoads.of(scene, P) if scene.solids else None)
+        loads=Loads.of(scene, P))
     if state.porous and state.porous.pores:  # the walls' rest density for good, the fluid's at t = 0
         state.porous.pores.rest_density(n_rows, P.x, P.y, scene.water.density, state.rest_density)
         P.rho[:] = state.rest_density

@@ -1,5 +1,5 @@
-"""The water's force on each of the scene's solids and on the paddle, per metre of width: the
-pressure on their faces,
+"""The water's force on each of the scene's solids and on the tank's side walls (a paddle's
+among them), per metre of width: the pressure on their faces,
 F_k = −∮ p n ds, n the unit normal into the water, each stretch of face at the pressure of its
 nearest wall particle carried the dr/2 from the particle to the face by the balance of normal
 momentum at a fixed wall, ∂p/∂n = ρ0 g·n (the water's normal acceleration is zero there):
@@ -49,37 +49,52 @@ class FaceLoad:
 
 
 @dataclass
-class SolidLoads:
+class Loads:
     solids: list  # a FaceLoad per solid of the scene, its faces that the open tank's water can reach
+    walls: tuple  # the tank's side walls' FaceLoads, left (the paddle's face, which its wall row
+    # carries as it moves) and right, each over its wall row above the bed
 
     @classmethod
     def of(cls, scene, particles):
-        walls = np.flatnonzero(particles.kind == WALL)
+        P, L, top = particles, scene.tank.length, scene.tank.height
+        walls = np.flatnonzero(P.kind == WALL)
         wetted = open_tank(scene).boundary
-        return cls([FaceLoad.on(shapely.intersection(wetted, b.shape.boundary), b.shape, walls, particles, scene)
-                    for b in scene.solids])
+        solids = [FaceLoad.on(shapely.intersection(wetted, b.shape.boundary), b.shape, walls, P, scene)
+                  for b in scene.solids]
+        sides = []
+        for x, behind, row in ((0.0, shapely.box(-1.0, 0.0, 0.0, top), P.x[walls] < 0.0),
+                               (L, shapely.box(L, 0.0, L + 1.0, top), P.x[walls] > L)):
+            face = shapely.intersection(wetted, shapely.LineString([(x, 0.0), (x, top)]))
+            sides.append(FaceLoad.on(face, behind, walls[row & (P.y[walls] > 0.0)], P, scene))
+        return cls(solids, tuple(sides))
 
     def forces(self, p, surface):
         """(number of solids, 2): each solid's (F_x, F_y) (N per metre)."""
         return np.array([load.force(p, surface) for load in self.solids]).reshape(-1, 2)
 
+    def pushes(self, p, surface):
+        """(2,): the water's push on the left and the right wall, outwards, −F_x and F_x (N per
+        metre): on a vertical face B_i = 0, and a moving paddle's own acceleration, whose part of
+        the carry is ρ0 a dr/2 along the wetted height, is left out (under 1 N/m for the paddle
+        scene's motions at dr = 0.01 m, a ≤ 0.85 m/s²)."""
+        left, right = (load.force(p, surface)[0] for load in self.walls)
+        return np.array([-left, right])
+
 
 def solid_forces(s):
     """(number of solids, 2): each solid's (F_x, F_y) now (N per metre); NaN before the first step,
     whose pressure solve gives the wall particles their pressure."""
-    if s.loads is None or s.step == 0:
+    if s.step == 0:
         return np.full((len(s.scene.solids), 2), np.nan)
     return s.loads.forces(s.particles.p, s.surface)
 
 
-def paddle_push(s):
-    """The water's push on the paddle, −F_x of its face (N per metre): on a vertical face B_i = 0,
-    and the part of the carry that the paddle's own acceleration adds, ρ0 a dr/2 along the wetted
-    height, is left out (under 1 N/m for the paddle scene's motions at dr = 0.01 m, a ≤ 0.85 m/s²).
-    NaN without a paddle, and before the first step as `solid_forces`."""
-    if s.paddle is None or s.step == 0:
-        return np.nan
-    return -float(s.paddle.load.force(s.particles.p, s.surface)[0])
+def wall_pushes(s):
+    """(2,): the water's push on the tank's left and right walls now (N per metre); NaN before the
+    first step, as `solid_forces`."""
+    if s.step == 0:
+        return np.full(2, np.nan)
+    return s.loads.pushes(s.particles.p, s.surface)
 
 
 def _face_samples(faces, solid, step):

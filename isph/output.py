@@ -57,8 +57,9 @@ SAMPLE_SERIES = {
     "runup": ("m", "run-up: the highest wet point of the sloping faces above the still-water level "
                      "(isph.runup; NaN without one)"),
     "paddle_x": ("m", "position of the wavemaker's face (NaN without one)"),
-    "paddle_force": ("N m-1", "the water's push on the wavemaker, per metre of width (isph.loads; NaN without one, and at t = 0, before the first pressure solve)"),
 }
+SAMPLE_ARRAYS = ("gauge_elevation", "probe_pressure", "volume_beyond", "wall_push")  # a sample's values along
+# its gauge, probe, section and side
 SOLID_FORCE = ("solid_force_x", "solid_force_y")  # the solids' forces (isph.loads), a column per solid
 
 
@@ -116,6 +117,7 @@ class Writer:
         ds.createDimension("probe", len(scene.output.probes))
         ds.createDimension("section", len(scene.output.sections))
         ds.createDimension("solid", len(scene.solids))
+        ds.createDimension("side", 2)
         self._var("trajectory", "i4", ("trajectory",), "1", "particle index", cf_role="trajectory_id")
         ds["trajectory"][:] = np.arange(particles.n)
         self._var("kind", "i1", ("trajectory",), "1", "particle kind",
@@ -145,6 +147,9 @@ class Writer:
         self._var("volume_beyond", "f8", ("sample", "section"), "m2",
                   "water volume beyond the section, at x > section_x, as water_volume counts it (per metre "
                   "of width); its rise since t = 0 is the volume that has crossed the section")
+        self._var("wall_push", "f8", ("sample", "side"), "N m-1",
+                  "the water's push on the tank's left [:, 0] (the paddle's face, with one) and right [:, 1] "
+                  "walls, outwards, per metre of width (isph.loads; NaN at t = 0, before the first pressure solve)")
         for name in SOLID_FORCE:
             self._var(name, "f8", ("sample", "solid"), "N m-1",
                       f"{name[-1]} of the water's pressure force on scene.solids[k], per metre of width (isph.loads)")
@@ -188,17 +193,15 @@ class Writer:
     def step(self, **values):
         self._steps.append(values)
 
-    def sample(self, gauge_elevation, probe_pressure, volume_beyond, solid_force, **values):
-        """One sample: the series of SAMPLE_SERIES, the gauges', probes' and sections' values and
-        the solids' forces, (number of solids, 2)."""
-        self._samples.append({**values, "gauge_elevation": gauge_elevation, "probe_pressure": probe_pressure,
-                              "volume_beyond": volume_beyond,
-                              **{name: solid_force[:, k] for k, name in enumerate(SOLID_FORCE)}})
+    def sample(self, solid_force, **values):
+        """One sample: the series of SAMPLE_SERIES and SAMPLE_ARRAYS, and the solids' forces,
+        (number of solids, 2)."""
+        self._samples.append({**values, **{name: solid_force[:, k] for k, name in enumerate(SOLID_FORCE)}})
 
     def flush(self):
         """Write the steps and samples held in memory, and sync the file."""
         for held, dim, names in ((self._steps, "step", STEP_SERIES),
-                                 (self._samples, "sample", [*SAMPLE_SERIES, "gauge_elevation", "probe_pressure", "volume_beyond", *SOLID_FORCE])):
+                                 (self._samples, "sample", [*SAMPLE_SERIES, *SAMPLE_ARRAYS, *SOLID_FORCE])):
             if held:
                 k = self.records[dim]
                 for name in names:

@@ -15,11 +15,9 @@ Or X(t) is read from a table (t, x) and interpolated linearly.
 from dataclasses import dataclass
 
 import numpy as np
-import shapely
 
 from isph.euler_wave import euler_celerity, euler_solitary_wave
-from isph.loads import FaceLoad
-from isph.particles import FLUID, WALL, open_tank
+from isph.particles import FLUID
 from isph.scene import read_table
 from isph.theory import solitary_celerity
 from isph.walls import move_left_wall
@@ -99,26 +97,22 @@ def paddle_stroke(scene):
 
 @dataclass
 class Paddle:
-    """The paddle's particles (indices), their x at X = 0, its motion table, where it is, and its
-    face's load (`isph.loads`; the face and its wall row move together, so A_i is fixed)."""
+    """The paddle's particles (indices), their x at X = 0, its motion table, and where it is; the
+    water's push on it is the left wall's (`isph.loads`)."""
 
     index: np.ndarray
     x_rest: np.ndarray
     times: np.ndarray
     positions: np.ndarray
-    load: FaceLoad
     x: float = 0.0  # X(t) now
 
     @classmethod
     def of(cls, scene, particles):
-        """The wall and dummy particles left of the tank (x < 0) and above the bed (y > 0); its face
-        the tank's left wall, x = 0, where the water can reach it."""
-        P, top = particles, scene.tank.height
+        """The wall and dummy particles left of the tank (x < 0) and above the bed (y > 0)."""
+        P = particles
         index = np.flatnonzero((P.kind != FLUID) & (P.x < 0.0) & (P.y > 0.0))
-        face = shapely.intersection(open_tank(scene).boundary, shapely.LineString([(0.0, 0.0), (0.0, top)]))
-        load = FaceLoad.on(face, shapely.box(-1.0, 0.0, 0.0, top), index[P.kind[index] == WALL], P, scene)
         t, x = paddle_motion(scene)
-        return cls(index=index, x_rest=P.x[index].copy(), times=t, positions=x, load=load)
+        return cls(index=index, x_rest=P.x[index].copy(), times=t, positions=x)
 
     def position(self, t):
         """X(t): the table's, held at its ends."""

@@ -183,6 +183,52 @@ def energy(laplace, eta, phi):
     return 0.5 * np.sum(phi * flux) * dx + 0.5 * laplace.tank.gravity * np.sum(eta**2) * dx
 
 
+def _clenshaw_curtis(n):
+    """Weights of Clenshaw-Curtis quadrature over [−1, 1] on the Gauss-Lobatto points cos(π i/n)
+    (Trefethen 2000, Spectral Methods in MATLAB, clencurt.m)."""
+    theta = np.pi * np.arange(n + 1) / n
+    w, v = np.zeros(n + 1), np.ones(n - 1)
+    inner = theta[1:-1]
+    if n % 2 == 0:
+        w[0] = w[-1] = 1.0 / (n**2 - 1)
+        for k in range(1, n // 2):
+            v -= 2.0 * np.cos(2 * k * inner) / (4 * k**2 - 1)
+        v -= np.cos(n * inner) / (n**2 - 1)
+    else:
+        w[0] = w[-1] = 1.0 / n**2
+        for k in range(1, (n - 1) // 2 + 1):
+            v -= 2.0 * np.cos(2 * k * inner) / (4 * k**2 - 1)
+    w[1:-1] = 2.0 * v / n
+    return w
+
+
+def wall_pushes(laplace, eta, phi, density):
+    """The water's push on the left and the right wall, ∫ p dy from the bed to the surface (N per
+    metre of width), by Bernoulli's p/ρ = −φ_t − ½ φ_y² − g y there (φ_x = 0 on a wall; y from the
+    still level). φ_t is harmonic, ∂φ_t/∂n = 0 on the bed and the walls, and at the surface
+    φ̃_t − W η_t (the chain rule on φ̃ = φ(x, η, t)): the same Laplace solve with that surface value.
+    Clenshaw-Curtis quadrature over the depth's Chebyshev points."""
+    tank, n = laplace.tank, laplace.tank.points
+    keep = laplace.last.copy()  # the flow's own warm start
+    w = laplace.surface_velocity(eta, phi)
+    potential = np.vstack([np.zeros((1, n)), laplace.last]) + phi  # Φ on the depth's rows, the surface first
+    eta_t, phi_t = tendencies(laplace, eta, phi)
+    rate = phi_t - w * eta_t
+    laplace.surface_velocity(eta, rate)
+    phi_rate = np.vstack([np.zeros((1, n)), laplace.last]) + rate
+    laplace.last = keep
+    walls = [0.0, tank.length]
+
+    def at_walls(field):
+        return np.array([elevation_at(tank, row, walls) for row in field])  # (levels, 2)
+
+    depth = tank.depth + elevation_at(tank, eta, walls)
+    phi_y = at_walls(laplace.d1 @ potential) / depth
+    y = laplace.sigma[:, None] * depth - tank.depth
+    p = -density * (at_walls(phi_rate) + 0.5 * phi_y**2 + tank.gravity * y)
+    return depth * (0.5 * _clenshaw_curtis(tank.levels - 1) @ p)  # σ = (1 + s)/2
+
+
 def surface_potential(tank, u):
     """φ̃ = ∫₀ˣ u dx' for a velocity u(x) uniform over the depth with v = 0, as (26) is, after the
     first projection (the module docstring), integrated term by term from u's mirrored series (its
@@ -268,9 +314,9 @@ def crest(tank, eta, dr):
 
 
 def write_flow(scene, path):
-    """Evolve the scene's wave to ``numerics.t_end`` and write its crest samples (every
-    ``output.interval``, the names an `isph run` file gives them), the volume ∫η dx, and η at the
-    output times; written whole or not at all."""
+    """Evolve the scene's wave to ``numerics.t_end`` and write its crest samples and the walls'
+    pushes (every ``output.interval``, the names an `isph run` file gives them), the volume ∫η dx,
+    and η at the output times; written whole or not at all."""
     import os
     import time
 
@@ -287,8 +333,11 @@ def write_flow(scene, path):
     samples, fields = [], []
     laplace = Laplace(tank)
     energy_start = energy(laplace, eta, phi)
+    pushes, wall_levels = [], []
     for k, (t, e, p) in enumerate(evolve(laplace, eta, phi, dt, t_end, every)):
         samples.append((t, *crest(tank, e, scene.numerics.dr), np.sum(e) * tank.length / tank.points))
+        pushes.append(wall_pushes(laplace, e, p, scene.water.density))
+        wall_levels.append(elevation_at(tank, e, [0.0, tank.length]))
         if k in snapshots:
             fields.append(e)
     sample_time, height, position, volume = np.array(samples).T
@@ -296,6 +345,11 @@ def write_flow(scene, path):
     ds = xr.Dataset(
         {"crest_height": ("sample_time", height, metres), "crest_x": ("sample_time", position, metres),
          "volume": ("sample_time", volume, {"units": "m2"}),
+         "wall_push": (("sample_time", "side"), np.array(pushes),
+                       {"units": "N m-1", "long_name": "the water's push on the left [:, 0] and right [:, 1] "
+                                                     "walls, per metre of width (wall_pushes)"}),
+         "wall_elevation": (("sample_time", "side"), np.array(wall_levels),
+                            {"units": "m", "long_name": "the surface's elevation at the left and right walls"}),
          "eta": (("time", "x"), np.reshape(fields, (len(fields), tank.points)), metres)},
         coords={"sample_time": ("sample_time", sample_time, {"units": "s"}),
                 "time": ("time", sample_time[snapshots[:len(fields)]], {"units": "s"}), "x": ("x", tank.x, metres)},

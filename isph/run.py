@@ -17,7 +17,7 @@ from isph.porous import particle_volume
 from isph.probes import probe_pressure
 from isph.runup import runup, sloping_faces
 from isph.health import Unstable, volume_or_fail
-from isph.loads import paddle_push, solid_forces
+from isph.loads import solid_forces, wall_pushes
 from isph.scene import SceneError
 from isph.surface import crest, surface_height
 
@@ -77,12 +77,12 @@ def _sample(writer, state):
     rows = state.n_rows  # fluid and wall particles
     probes = probe_pressure(sc.output.probes, P.x[:rows], P.y[:rows], P.p[:rows], P.m[:rows] / P.rho[:rows],
                             np.arange(rows) < nf, state.h, state.kernel)
-    writer.sample(gauges, probes, beyond, solid_forces(state), sample_time=state.t, crest_height=height, crest_x=position,
+    writer.sample(solid_forces(state), gauge_elevation=gauges, probe_pressure=probes, volume_beyond=beyond,
+                  wall_push=wall_pushes(state), sample_time=state.t, crest_height=height, crest_x=position,
                   fluid_volume=fluid, water_volume=water, max_speed=speed_max(state), front_x=float(x.max()),
                   water_top=float(y.max()),
                   runup=runup(sloping_faces(sc), x, y, dr, level, stretch),
-                  paddle_x=state.paddle.x if state.paddle else np.nan,
-                  paddle_force=paddle_push(state))
+                  paddle_x=state.paddle.x if state.paddle else np.nan)
     volume_or_fail(state, water)
 
 

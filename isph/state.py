@@ -1,7 +1,7 @@
 """What one step shares between its stages: a `State` of typed fields, each owned by the module
 whose physics it is. `isph.build` makes it from a scene; the stages (`isph.stepper`,
 `isph.porous`, `isph.walls`, `isph.shifting`, `isph.paddle`, `isph.health`) read and write it,
-and the samples read the solids' loads from it (`isph.loads`); `isph.run` carries it from step
+and the samples read the solids' and walls' loads from it (`isph.loads`); `isph.run` carries it from step
 to step, and a checkpoint pickles it whole."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 
 if TYPE_CHECKING:
     from isph.health import Health
-    from isph.loads import SolidLoads
+    from isph.loads import Loads
     from isph.neighbours import NeighbourList
     from isph.paddle import Paddle
     from isph.particles import Particles
@@ -60,7 +60,7 @@ class State:
     porous: PorousBed | None = None
     shifting: Shifting | None = None
     paddle: Paddle | None = None
-    loads: SolidLoads | None = None  # sampled only (isph.run), no stage reads it
+    loads: Loads | None = None  # sampled only (isph.run), no stage reads it
     t: float = 0.0
     step: int = 0
     dt: float = 0.0

@@ -23,6 +23,14 @@ def synolakis_runup(height, depth, cot_beta):
     return 2.831 * depth * np.sqrt(cot_beta) * (height / depth) ** 1.25
 
 
+def su_mirie_runup(amplitude, depth):
+    """R = d (2ε + ε²/2 + 3ε³/4), ε = a/d: the highest the surface rises at a vertical wall from
+    which a solitary wave of height a reflects, to third order (Su & Mirie 1980, J. Fluid Mech. 98:
+    509, the head-on collision of two equal waves)."""
+    e = amplitude / depth
+    return depth * (2.0 * e + 0.5 * e**2 + 0.75 * e**3)
+
+
 GRIMSHAW_LIMIT = 0.4  # largest a/d for the third-order wave: there its free surface misses the
 # Bernoulli condition by 10 % of ρ g a, as much as (25) with the consistent velocity at a/d = 0.25
 # (tests/test_theory.py measures both)

@@ -29,6 +29,7 @@ def with_shifting(stages):
 
 STAGES = {  # (scene, overrides): the stage names of its step, in order
     ("solitary_rigid", ()): with_shifting(RIGID),  # the paper's scenes ask for shifting
+    ("solitary_wall", ()): with_shifting(RIGID),  # the rigid case's numerics
     ("solitary_exact", ()): RIGID,
     ("solitary_rigid", ("numerics.shifting=false",)): RIGID,
     ("solitary_porous", ("numerics.shifting=false",)): POROUS,

@@ -289,6 +289,36 @@ def test_the_water_over_the_block_behind_its_figure():
     assert f"water over the block by t = {t[-1]:g} s: {over[-1]:.4f} m² per metre of width" in html
 
 
+def test_the_wave_against_the_wall_behind_the_loads_page():
+    """The loads page: the wall case's push on the right wall NaN at t = 0; while the crest is
+    still more than 3.8/k from the wall (k of (25); t < (L − x0 − 3.8/k)/c), isph's push the still
+    water's ρ0 g d²/2 within the bed pressure's 2 % bar (the Euler push, its tail's, is within
+    0.74 % of it there); the Euler equations' run-up at the wall within ε⁴ d of Su & Mirie's third
+    order (the order they leave out; measured 0.0011 m of 0.0016); and the page prints
+    `wall_validation`'s numbers."""
+    from isph.analysis import wall_validation
+    from isph.euler_wave import euler_celerity
+
+    html = (ROOT / "book" / "_build" / "html" / "loads.html").read_text()
+    ds = open_result(RESULTS / "runs" / "solitary_wall.nc")
+    flow = open_result(RESULTS / "flows" / "solitary_wall.nc")
+    sc = ds.attrs["scene"]
+    a, d, g = sc.initial.amplitude, sc.water.level, sc.water.gravity
+    push, t = ds["wall_push"].values[:, 1], ds["sample_time"].values
+    still = 0.5 * sc.water.density * g * d**2
+    reach = 3.8 / np.sqrt(3 * a / (4 * d**3))
+    before = (sc.tank.length - sc.initial.crest_x - reach) / euler_celerity(a, d, g)
+    assert np.isnan(push[0]) and np.all(np.isfinite(push[1:]))
+    early = (t > 0) & (t < before)
+    assert early.sum() >= 10 and np.all(np.abs(push[early] / still - 1) < 0.02)
+    v = wall_validation(ds, flow)
+    assert abs(v["euler_runup"] - v["su_mirie_runup"]) < (a / d) ** 4 * d
+    assert (f"largest push on the wall: isph {v['push_peak']:.1f} N/m at t = {v['push_peak_time']:.2f} s, the Euler "
+            f"equations {v['euler_push_peak']:.1f} N/m at t = {v['euler_push_peak_time']:.2f} s") in html
+    assert (f"run-up at the wall: isph R/d = {v['runup'] / d:.3f}, the Euler equations {v['euler_runup'] / d:.3f}, "
+            f"Su & Mirie {v['su_mirie_runup'] / d:.3f}") in html
+
+
 def test_the_highest_water_behind_the_stability_tables():
     """The "over the walls" column and the volume bound of the stability page: each run's
     water_top sample at a field output is that output's highest fluid particle; a run that spilled
@@ -534,14 +564,14 @@ def test_paddle_page(name):
     sc = ds.attrs["scene"]
     x = ds["paddle_x"].values
     assert np.all(np.diff(x) >= 0) and x[-1] == pytest.approx(paddle_stroke(sc), rel=2e-3)
-    push, t = ds["paddle_force"].values, ds["sample_time"].values
+    push, t = ds["wall_push"].values[:, 0], ds["sample_time"].values  # the left wall, the paddle
     assert np.isnan(push[0]) and np.all(np.isfinite(push[1:]))
     rest = (t >= PADDLE_START) & (x < PADDLE_AT_REST * paddle_stroke(sc))  # the page's push while the paddle has
     # barely moved: the still water's, within the bed-pressure bar (tests/test_paddle.py)
     assert rest.sum() >= 3
     assert np.all(np.abs(push[rest] / (0.5 * sc.water.density * sc.water.gravity * sc.water.level ** 2) - 1.0) < 0.02)
     k = int(np.nanargmax(push))  # the push is never negative, so `isph info`'s largest is the page's peak
-    assert f"paddle: largest push {push[k]:.1f} N/m at t = {t[k]:.2f} s" in describe(RESULTS / "runs" / f"{name}.nc")
+    assert f"left wall (the paddle): largest push {push[k]:.1f} N/m at t = {t[k]:.2f} s" in describe(RESULTS / "runs" / f"{name}.nc")
     v = summary(name)["paddle"]
     _, crest, crest_x = travelling_crest(ds, sc.paddle.height)  # the page's crest against position, to within
     # a sample of the last gauge: one sample's travel, plus the spacing by which the fitted crest of a

@@ -5,7 +5,7 @@ import pytest
 
 from isph.analysis import describe, open_result
 from isph.build import build
-from isph.loads import SolidLoads
+from isph.loads import Loads
 from isph.run import simulate
 from isph.scene import parse_scene
 
@@ -27,7 +27,7 @@ def test_the_faces_the_wall_particles_stand_for_are_the_wetted_faces_whole(solid
     normal, the faces against the bed and the tank's walls left out."""
     sc = scene(solids)
     state, _ = build(sc)
-    loads = SolidLoads.of(sc, state.particles)
+    loads = Loads.of(sc, state.particles)
     wetted = {id(STEP): [-0.1, 0.3], id(BLOCK): [0.0, 0.1], id(PIER): [0.3, 0.1], id(BEACH): [-0.15, 0.7]}
     for k, solid in enumerate(solids):
         assert np.allclose(loads.solids[k].area.sum(axis=0), wetted[id(solid)], atol=1e-12)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from isph.build import build
-from isph.loads import paddle_push
+from isph.loads import wall_pushes
 from isph.euler_wave import euler_celerity, euler_elevation
 from isph.paddle import euler_motion, euler_stroke, goring_motion, goring_stroke
 from isph.run import speed_max, time_step
@@ -74,13 +74,13 @@ def test_the_water_pushes_the_paddle_at_rest_with_its_weight():
     was 12 % over. NaN before the first step, whose solve gives the wall particles a pressure."""
     scene = load_scene(SCENE, ["numerics.dr=0.02"])
     state, stepper = build(scene)
-    assert np.isnan(paddle_push(state))
+    assert np.all(np.isnan(wall_pushes(state)))
     stroke, still = euler_stroke(H, D), 0.5 * scene.water.density * scene.water.gravity * D ** 2
     pushes = []
     while state.paddle.x < AT_REST * stroke:
         stepper.step(scene.numerics.dt)
         if state.t >= START:
-            pushes.append(paddle_push(state))
+            pushes.append(wall_pushes(state)[0])  # the left wall: the paddle
     assert len(pushes) > 100 and np.all(np.abs(np.array(pushes) / still - 1.0) < 0.02)
 
 

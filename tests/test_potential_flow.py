@@ -9,7 +9,7 @@ import pytest
 
 from isph.cli import main
 from isph.euler_wave import euler_celerity, euler_elevation, euler_surface_potential
-from isph.potential_flow import Laplace, Tank, crest, elevation_at, energy, evolve, surface_potential
+from isph.potential_flow import Laplace, Tank, crest, elevation_at, energy, evolve, surface_potential, wall_pushes
 from isph.theory import solitary_elevation
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -72,6 +72,22 @@ def test_scenes_it_cannot_hold_are_refused(tmp_path, capsys, scene, sets, key):
     assert not out.exists()
 
 
+@pytest.mark.parametrize("mode", [1, 3, 8])
+def test_the_walls_take_the_still_waters_push_and_a_standing_waves(mode):
+    """At rest each wall takes ρ g d²/2 to round-off; under a standing wave η = A cos(kx) at the
+    moment it stands still (φ = 0) the linear theory's ρ g d²/2 + ρ g A cos(k x_w) tanh(kd)/k, to
+    2e-3 of that wave's part: the second-order terms are k A of it, 1.3e-3 at the eighth mode
+    (measured 2e-4, 1.5e-5 and 1.26e-3 at modes 1, 3, 8)."""
+    tank = Tank(2.0, D, G, 250, 13)
+    laplace, x, rho = Laplace(tank), tank.x, 1000.0
+    still = rho * G * D**2 / 2
+    assert wall_pushes(laplace, 0.0 * x, 0.0 * x, rho) == pytest.approx([still, still], rel=1e-12)
+    k, amplitude = mode * np.pi / tank.length, 1e-4
+    wave = rho * G * amplitude * np.tanh(k * D) / k
+    push = wall_pushes(laplace, amplitude * np.cos(k * x), 0.0 * x, rho)
+    assert np.all(np.abs(push - (still + wave * np.cos(k * np.array([0.0, tank.length])))) < 2e-3 * wave)
+
+
 def test_a_short_flow_file(tmp_path):
     """The file `isph potential-flow` writes: crest samples at the scene's interval, η at its
     output times, the volume kept."""
@@ -86,6 +102,7 @@ def test_a_short_flow_file(tmp_path):
     assert flow.time.values == pytest.approx([0.05, 0.15]) and flow.eta.shape == (2, flow.x.size)
     assert np.ptp(flow.volume.values) < 1e-7 * flow.volume.values[0]  # 2e-9 measured: the solve's tolerance
     assert abs(flow.attrs["energy_change"]) < 1e-6
+    assert flow.wall_push.shape == (16, 2) and flow.wall_push.attrs["units"] == "N m-1"
     assert crest_validation(flow)["initial_height_ratio"] == pytest.approx(1.0, abs=1e-6)
     assert not list(tmp_path.glob("*.partial"))
 

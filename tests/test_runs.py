@@ -75,6 +75,16 @@ def test_nothing_crosses_the_sections_of_still_water(still):
     assert f"past x = 0.5 m by t = {sc.numerics.t_end:.2f} s: {beyond[-1, 1] - beyond[0, 1]:.5f} m²" in describe(still.encoding["source"])
 
 
+def test_still_water_pushes_each_side_wall_with_its_weight(still):
+    """The still tank's water pushes its left and right walls with ρ g d²/2 over the last half
+    second, within the bed pressure's 2 % bar (issue 15); NaN at t = 0, before a pressure solve."""
+    sc = still.attrs["scene"]
+    push, late = still["wall_push"].values, still["sample_time"].values >= 0.5
+    assert push.shape == (still.sizes["sample"], 2) and np.all(np.isnan(push[0]))
+    weight = 0.5 * sc.water.density * sc.water.gravity * sc.water.level ** 2
+    assert np.all(np.abs(push[late] / weight - 1.0) < 0.02)
+
+
 def test_pressure_probes_read_the_hydrostatic_pressure(still):
     """The still tank's probes (on the bed, in the water, on the left wall's face) read
     ρ g (d − y) within the bed pressure's 2 % bar over the last half second; the probe in the air

@@ -55,7 +55,7 @@ MEASURED = {"porous_dam_break": ("measured_surface", "data/reference/liu1999_fre
             "dam_break": ("measured_front", "data/reference/martin_moyce1952_surge_front.csv")}  # and file of its measurement
 SIMULATED = [name for name in RUNS if name not in SAME_AS]
 # the cases whose start the Euler equations evolve too (isph.potential_flow: the limit the runs converge to)
-FLOWS = [case for case in ("solitary_rigid",) if case in RUNS]
+FLOWS = [case for case in ("solitary_rigid", "solitary_wall") if case in RUNS]
 FLOW_FILES = expand("results/flows/{case}.nc", case=FLOWS)
 
 
