@@ -316,7 +316,7 @@ def test_the_wave_against_the_wall_behind_the_loads_page():
     assert (f"largest push on the wall: isph {v['push_peak']:.1f} N/m at t = {v['push_peak_time']:.2f} s, the Euler "
             f"equations {v['euler_push_peak']:.1f} N/m at t = {v['euler_push_peak_time']:.2f} s") in html
     assert (f"run-up at the wall: isph R/d = {v['runup'] / d:.3f}, the Euler equations {v['euler_runup'] / d:.3f}, "
-            f"Su & Mirie {v['su_mirie_runup'] / d:.3f}") in html
+            f"Su and Mirie {v['su_mirie_runup'] / d:.3f}") in html
 
 
 def test_the_highest_water_behind_the_stability_tables():
