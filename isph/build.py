@@ -72,7 +72,7 @@ def build(scene):
         surface_pressure=surface_pressure(scene), health=Health(max_speed, numerics.max_volume_change),
         xs=P.x.copy(), ys=P.y.copy(), us=P.u.copy(), vs=P.v.copy(), ax=np.zeros(P.n), ay=np.zeros(P.n),
         surface=np.zeros(P.n, bool), rest_density=np.full(P.n, scene.water.density),
-        expansion=np.zeros(P.n), div_r_own=np.zeros(n_fluid), div_r_rest=np.zeros(n_fluid),
+        expansion=np.zeros(P.n), div_r_own=np.zeros(n_rows), div_r_rest=np.zeros(n_rows),
         wet=np.ones(P.n, bool), walls=walls.WallContact.of(scene) if numerics.wall_contact else None,
         free_slip=walls.FreeSlip(*wall_normals(scene, P.x[n_fluid:n_rows], P.y[n_fluid:n_rows]).T)
         if numerics.wall_velocity == "slip" else None,

@@ -52,8 +52,8 @@ class State:
     surface: np.ndarray  # free-surface flags (20), all particles (False for the dummies)
     rest_density: np.ndarray  # ρ0 of (5), (11), (20) per particle: the water's, or n̄ ρ0 (isph.porous.pore_density)
     expansion: np.ndarray  # −D ln ρ0_i/Dt over the step: the ∇·u the rest density asks for (0 in open water)
-    div_r_own: np.ndarray  # ∇·r* of the fluid with V_j = m_j/ρ_j (Lind et al. 2012)
-    div_r_rest: np.ndarray  # ∇·r* of the fluid with V_j = m_j/ρ0 (the interior test)
+    div_r_own: np.ndarray  # ∇·r* of the fluid and wall particles with V_j = m_j/ρ_j (Lind et al. 2012)
+    div_r_rest: np.ndarray  # ∇·r* of the fluid and wall particles with V_j = m_j/ρ0 (the interior test)
     wet: np.ndarray  # particles the corrected gradient sums over (isph.stepper.corrected_corrector)
     walls: WallContact | None = None
     free_slip: FreeSlip | None = None

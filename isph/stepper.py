@@ -49,13 +49,20 @@ def neighbours_predicted(s):
     s.neighbours.update(s.xs, s.ys)
 
 
+WALL_INTERIOR_DIVERGENCE = 1.95  # the interior test of a wall particle, whose support holds its dummies
+# too: at a contact line its ∇·r* reaches 1.90 (the Darcy column's plug edge), on the bed under the
+# water it is 2.03 and more where ρ* < β ρ0 (the wall case): README, the numerical method
+
+
 def density_and_surface(s):
     """(5) ρ* at r* for fluid and wall particles; (20) free surface where ρ* < β ρ0 (the particle's
     rest density, `State.rest_density`), with two
-    tests on the fluid's ∇·r* = −Σ_j V_j r_ij·∇_i W_ij (2 where the kernel support is full):
-    - not where ∇·r* ≥ ``numerics.interior_divergence``, with the rest volumes V_j = m_j/ρ0_j: the
-      support is full, and a ρ* below β ρ0 there is the particles' disorder inside the water, not
-      a surface; with V_j = m_j/ρ_j a droplet of a few particles would count as full;
+    tests on ∇·r* = −Σ_j V_j r_ij·∇_i W_ij (2 where the kernel support is full):
+    - not where ∇·r* ≥ ``numerics.interior_divergence`` (a wall particle: WALL_INTERIOR_DIVERGENCE),
+      with the rest volumes V_j = m_j/ρ0_j: the support is full, and a ρ* below β ρ0 there is the
+      particles' disorder inside the water, not a surface (a wall particle on the bed so flagged
+      held the water over it at the surface's pressure for a step); with V_j = m_j/ρ_j a droplet
+      of a few particles would count as full;
     - also where ∇·r* < ``numerics.surface_divergence``, with V_j = m_j/ρ_j (Lind et al. 2012):
       two particles pressed together at the surface raise each other's ρ* above β ρ0; but not in
       a clump, ρ* ≥ ρ0 + m W(0), denser than a particle at rest with another on top of it (which
@@ -68,13 +75,15 @@ def density_and_surface(s):
     s.surface[s.n_rows:] = False
     if not (numerics.interior_divergence or numerics.surface_divergence):
         return
-    operators.position_divergence(nf, P.m / P.rho, P.m / s.rest_density, s.xs, s.ys, pairs.ptr, pairs.nbr,
+    rows = s.n_rows if numerics.interior_divergence else nf
+    operators.position_divergence(rows, P.m / P.rho, P.m / s.rest_density, s.xs, s.ys, pairs.ptr, pairs.nbr,
                                   pairs.gx, pairs.gy, s.div_r_own, s.div_r_rest)
     if numerics.interior_divergence:
-        s.surface[:nf] &= s.div_r_rest < numerics.interior_divergence
+        s.surface[:nf] &= s.div_r_rest[:nf] < numerics.interior_divergence
+        s.surface[nf:rows] &= s.div_r_rest[nf:rows] < WALL_INTERIOR_DIVERGENCE
     if numerics.surface_divergence:
         clump = P.rho[:nf] >= s.rest_density[:nf] + P.m[:nf] * w0
-        s.surface[:nf] |= (s.div_r_own < numerics.surface_divergence) & ~clump
+        s.surface[:nf] |= (s.div_r_own[:nf] < numerics.surface_divergence) & ~clump
 
 
 def pressure_solve(s):
