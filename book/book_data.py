@@ -76,6 +76,8 @@ def glue_number(name, value, what=None):
 HEADERS = {  # column: header with its units
     "case": "case", "run": "run", "status": "status", "shifting": "shifting", "job": "job", "value": "value",
     "dr": "dr (m)", "particles": "particles", "wall_seconds": "wall time (s)", "seconds": "time (s)",
+    "push_peak_error_percent": "largest push from the Euler equations' (%)",
+    "push_rms": "push from the Euler equations', RMS over the reflection (N/m)",
     "particle_steps_per_second": "particle-steps/s", "error_percent": "height error (%)",
     "celerity_error_percent": "celerity error (%)", "interface_model": "interface model",
     "interface_width": "B (m)", "tolerance": "PPE tolerance (relative residual)",

@@ -105,6 +105,10 @@ sweeps:
     cases: [dam_break]
     key: numerics.dr
     values: [0.04, 0.02, 0.01]
+  wall_dr:                   # the wave against the wall over dr: how its push and run-up converge (the loads page)
+    cases: [solitary_wall]
+    key: numerics.dr
+    values: [0.02, 0.005]
   runup_dr:                  # the run-up's spacing: H/dr = 0.8 and 1.6 at H/d = 0.04 (the run-up page)
     cases: [runup, runup_low]
     key: numerics.dr

@@ -139,6 +139,10 @@ sweeps:
     cases: [dam_break]
     key: numerics.dr
     values: [0.04, 0.02]
+  wall_dr:
+    cases: [solitary_wall]
+    key: numerics.dr
+    values: [0.04]
   runup_dr:
     cases: [runup]
     key: numerics.dr

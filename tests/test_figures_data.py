@@ -295,7 +295,7 @@ def test_the_wave_against_the_wall_behind_the_loads_page():
     water's ρ0 g d²/2 within the bed pressure's 2 % bar (the Euler push, its tail's, is within
     0.74 % of it there); the Euler equations' run-up at the wall within ε⁴ d of Su & Mirie's third
     order (the order they leave out; measured 0.0011 m of 0.0016); and the page prints
-    `wall_validation`'s numbers."""
+    `wall_validation`'s numbers, for the case and for each run of its spacing sweep."""
     from isph.analysis import wall_validation
     from isph.euler_wave import euler_celerity
 
@@ -317,6 +317,13 @@ def test_the_wave_against_the_wall_behind_the_loads_page():
             f"equations {v['euler_push_peak']:.1f} N/m at t = {v['euler_push_peak_time']:.2f} s") in html
     assert (f"run-up at the wall: isph R/d = {v['runup'] / d:.3f}, the Euler equations {v['euler_runup'] / d:.3f}, "
             f"Su and Mirie {v['su_mirie_runup'] / d:.3f}") in html
+    sweep = sorted((RESULTS / "runs").glob("wall_dr__solitary_wall__*.nc"))
+    assert sweep  # the table by spacing: each of its runs summarised, a complete one's push RMS printed
+    for path in sweep:
+        if summary(path.stem)["status"] == "complete":
+            assert f"{wall_validation(open_result(path), flow)['push_rms']:.4g}" in html
+        else:
+            assert summary(path.stem)["failure"]
 
 
 def test_the_highest_water_behind_the_stability_tables():
