@@ -354,16 +354,16 @@ def wall_validation(ds, flow):
     both = (ft >= t[1] - 1e-9) & (ft <= t[-1] + 1e-9)  # t = 0 has no push yet
     reflecting = both & (euler - still > REFLECTING * (euler[j] - still))
     difference = np.interp(ft[reflecting], t[1:], push[1:]) - euler[reflecting]
+    rms, worst = float(np.sqrt(np.mean(difference**2))), int(np.argmax(np.abs(difference)))
     runup = float(np.nanmax(ds["water_top"].values)) + 0.5 * sc.numerics.dr - d
     euler_runup = float(np.max(flow["wall_elevation"].values[:, 1]))
     return {"still_push": still, "push_peak": float(push[k]), "push_peak_time": float(t[k]),
             "euler_push_peak": float(euler[j]), "euler_push_peak_time": float(ft[j]),
             "push_peak_error_percent": float(100 * (push[k] / euler[j] - 1)),
-            "push_rms": float(np.sqrt(np.mean(difference**2))),
-            "push_rms_percent_of_rise": float(100 * np.sqrt(np.mean(difference**2)) / (euler[j] - still)),
+            "push_rms": rms, "push_rms_percent_of_rise": 100 * rms / float(euler[j] - still),
             "push_median_difference": float(np.median(np.abs(difference))),
-            "push_largest_difference": float(difference[np.argmax(np.abs(difference))]),
-            "push_largest_difference_time": float(ft[reflecting][np.argmax(np.abs(difference))]),
+            "push_largest_difference": float(difference[worst]),
+            "push_largest_difference_time": float(ft[reflecting][worst]),
             "runup": runup, "euler_runup": euler_runup, "su_mirie_runup": float(su_mirie_runup(sc.initial.amplitude, d)),
             "runup_error_percent": float(100 * (runup / euler_runup - 1))}
 

@@ -75,8 +75,8 @@ class Loads:
     def pushes(self, p, surface):
         """(2,): the water's push on the left and the right wall, outwards, −F_x and F_x (N per
         metre): on a vertical face B_i = 0, and a moving paddle's own acceleration, whose part of
-        the carry is ρ0 a dr/2 along the wetted height, is left out (under 1 N/m for the paddle
-        scene's motions at dr = 0.01 m, a ≤ 0.85 m/s²)."""
+        the carry is ρ0 a dr/2 along the wetted height, is left out (its size: README, Using it,
+        the paddle)."""
         left, right = (load.force(p, surface)[0] for load in self.walls)
         return np.array([-left, right])
 

@@ -152,10 +152,10 @@ class Laplace:
         return psi_sigma / depth
 
 
-def tendencies(laplace, eta, phi):
-    """(η_t, φ̃_t) of Zakharov's equations (the module docstring)."""
+def tendencies(laplace, eta, phi, w=None):
+    """(η_t, φ̃_t) of Zakharov's equations (the module docstring); ``w``, W if already solved for."""
     g = laplace.tank.gravity
-    w = laplace.surface_velocity(eta, phi)
+    w = laplace.surface_velocity(eta, phi) if w is None else w
     eta_x = laplace.derivatives(eta)[0]
     phi_x = laplace.derivatives(phi)[0]
     slope = 1.0 + eta_x**2
@@ -212,7 +212,7 @@ def wall_pushes(laplace, eta, phi, density):
     keep = laplace.last.copy()  # the flow's own warm start
     w = laplace.surface_velocity(eta, phi)
     potential = np.vstack([np.zeros((1, n)), laplace.last]) + phi  # Φ on the depth's rows, the surface first
-    eta_t, phi_t = tendencies(laplace, eta, phi)
+    eta_t, phi_t = tendencies(laplace, eta, phi, w)
     rate = phi_t - w * eta_t
     laplace.surface_velocity(eta, rate)
     phi_rate = np.vstack([np.zeros((1, n)), laplace.last]) + rate
